@@ -40,6 +40,7 @@ add_library(ehs
   src/sim/lane_kernel.cpp
   src/sim/metrics.cpp
   src/io/atomic_file.cpp
+  src/io/input_file.cpp
   src/eval/evaluator.cpp
   src/tune/parameterization.cpp
 )

@@ -6,12 +6,14 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -23,6 +25,7 @@
 #include "ehs/config/config.hpp"
 #include "ehs/dakota/driver.hpp"
 #include "ehs/io/atomic_file.hpp"
+#include "ehs/io/input_file.hpp"
 #include "ehs/report/export.hpp"
 #include "ehs/report/report.hpp"
 #include "ehs/sim/run.hpp"
@@ -55,13 +58,50 @@ std::string trace_csv(const std::vector<ehs::TraceRow>& rows) {
   return out;
 }
 
+// --- option checks: one-line messages "--flag: is X (expected ...)" (CLI11 prefixes the flag) ---
+
+/// A whole decimal number in [lo, hi], lo >= 0 (no sign, no hex, no exponent).
+CLI::Validator whole_in(std::int64_t lo, std::uint64_t hi) {
+  const std::string want = "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, want](std::string& s) -> std::string {
+        const std::string bad = "is " + ehs::one_line(ehs::clip(s)) + " (" + want + ")";
+        if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos) return bad;
+        errno = 0;
+        const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+        if (errno == ERANGE || v > hi || static_cast<long double>(v) < static_cast<long double>(lo)) return bad;
+        return "";
+      },
+      "", "whole number");
+}
+
+/// A finite decimal number >= 0 (> 0 when `positive`): "nan", "inf" and hex are refused.
+CLI::Validator finite_number(bool positive) {
+  const std::string want = positive ? "expected a finite number > 0" : "expected a finite number >= 0";
+  return CLI::Validator(
+      [positive, want](std::string& s) -> std::string {
+        const std::string bad = "is " + ehs::one_line(ehs::clip(s)) + " (" + want + ")";
+        if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return bad;
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end != s.c_str() + s.size() || !std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0))) return bad;
+        return "";
+      },
+      "", "number");
+}
+
+/// --threads: 0 (all cores) or 1 to ehs::kMaxThreads; `zero_ok` false for dakota-driver.
+CLI::Validator threads_check(bool zero_ok = true) { return whole_in(zero_ok ? 0 : 1, ehs::kMaxThreads); }
+
 std::string row_label(const Config& c) {
   if (!c.name.empty()) return c.name;
   return std::filesystem::path(c.file).stem().string();
 }
 
 int cmd_simulate(const std::string& file, const std::string& trace_file) {
-  const Config c = ehs::load_config(file);
+  const nlohmann::json doc = ehs::read_json_file(file);
+  const Config c = ehs::parse_config(doc, file);
+  const bool is_result = doc.is_object() && doc.contains("config") && doc.contains("tool");  // as parse_config
   if (!c.scenarios_json.is_null()) {
     // Every scenario through the parallel evaluator; per-scenario metrics and the aggregates.
     if (!trace_file.empty()) throw ehs::ConfigError("--trace: a config with scenarios has no single trace (expected a config without \"scenarios\")");
@@ -88,6 +128,12 @@ int cmd_simulate(const std::string& file, const std::string& trace_file) {
   }
   ehs::Metrics m;
   if (!trace_file.empty()) {
+    ehs::check_output_file(trace_file, "--trace");
+    const std::size_t rows = c.spec.last_sample() + 1;
+    if (rows > ehs::kMaxTraceRows)
+      throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/simulation/horizon_s: is " + fmt_g(c.spec.sim.horizon_s, 12) +
+                             " s, so --trace would write " + std::to_string(rows) + " rows, over the limit of " +
+                             std::to_string(ehs::kMaxTraceRows) + " (expected a shorter horizon_s, or no --trace)");
     std::vector<ehs::TraceRow> trace;
     m = ehs::run_config(c, trace);
     ehs::write_file_atomic(trace_file, trace_csv(trace));
@@ -141,18 +187,21 @@ struct TuneArgs {
   std::string report;  ///< write a report folder of the result afterwards
 };
 
+constexpr std::uint64_t kMaxInt = std::numeric_limits<int>::max();
+const CLI::Validator kSeedCheck = whole_in(0, std::numeric_limits<std::uint64_t>::max());
+
 void add_tune_options(CLI::App* a, TuneArgs& t, bool config_required) {
   auto* c = a->add_option("config", t.config, "Config JSON to tune (its fuzzy section is the start)");
   if (config_required) c->required();
   a->add_option("--method,-m", t.method, "Optimization method (see `ehstune methods`)")->capture_default_str();
   a->add_option("--out,-o", t.out, "Tuned JSON (default results/<config-stem>.<method>.json)");
-  a->add_option("--seed", t.seed, "Seed for multi-start points and stochastic methods")->capture_default_str();
-  a->add_option("--threads", t.threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  a->add_option("--starts", t.starts, "Multi-start: K seeded starting points, best kept")->check(CLI::PositiveNumber)->capture_default_str();
-  a->add_option("--max-evals", t.max_evals, "Evaluation budget per start (Ceres: iterations = max-evals/10)")->check(CLI::PositiveNumber)->capture_default_str();
-  a->add_option("--xtol", t.xtol, "Relative x tolerance")->check(CLI::NonNegativeNumber)->capture_default_str();
-  a->add_option("--ftol", t.ftol, "Relative f tolerance")->check(CLI::NonNegativeNumber)->capture_default_str();
-  a->add_option("--max-time", t.max_time, "Time limit per start, s (0 = none; makes results timing-dependent)")->check(CLI::NonNegativeNumber);
+  a->add_option("--seed", t.seed, "Seed for multi-start points and stochastic methods")->check(kSeedCheck)->capture_default_str();
+  a->add_option("--threads", t.threads, "Threads (default: all cores; at most 256)")->check(threads_check());
+  a->add_option("--starts", t.starts, "Multi-start: K seeded starting points, best kept")->check(whole_in(1, kMaxInt))->capture_default_str();
+  a->add_option("--max-evals", t.max_evals, "Evaluation budget per start (Ceres: iterations = max-evals/10)")->check(whole_in(1, kMaxInt))->capture_default_str();
+  a->add_option("--xtol", t.xtol, "Relative x tolerance")->check(finite_number(false))->capture_default_str();
+  a->add_option("--ftol", t.ftol, "Relative f tolerance")->check(finite_number(false))->capture_default_str();
+  a->add_option("--max-time", t.max_time, "Time limit per start, s (0 = none; makes results timing-dependent)")->check(finite_number(false));
   a->add_flag("--quiet,-q", t.quiet, "No progress line and no summary");
   a->add_flag("--force", t.force, "Overwrite an existing default output file");
   a->add_option("--report", t.report, "After tuning, write a report folder (Markdown, HTML, plots) of the result there");
@@ -162,18 +211,10 @@ std::string default_out(const std::string& config, const std::string& method) {
   return "results/" + std::filesystem::path(config).stem().string() + "." + method + ".json";
 }
 
-/// Fails early (before any work) when the output folder cannot take a file.
-void probe_writable(const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  std::string tmpl = (dir / ".ehstune-probe.XXXXXX").string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw ehs::OutputError(path + ": cannot be written: " + std::strerror(errno));
-  ::close(fd);
-  ::unlink(tmpl.c_str());
-}
+/// Fails early (before any work) when `path` cannot take the output file: a device, FIFO,
+/// socket or folder, or a folder that cannot be written. Creates nothing (the folders are made
+/// when the file is written), so an error found later leaves no empty folder behind.
+void probe_writable(const std::string& path, const std::string& option = "--out") { ehs::check_output_file(path, option); }
 
 int cmd_tune(const TuneArgs& a) {
   if (a.config.empty()) throw ehs::ConfigError("no config given (expected `ehstune [tune] --method M CONFIG.json`)");
@@ -189,6 +230,7 @@ int cmd_tune(const TuneArgs& a) {
   if (a.out.empty() && !a.force && std::filesystem::exists(out))
     throw ehs::OutputError(out + ": exists (expected --force to overwrite it, or --out FILE)");
   probe_writable(out);
+  if (!a.report.empty()) ehs::check_output_dir(a.report, "--report");
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -227,7 +269,7 @@ int cmd_tune(const TuneArgs& a) {
   }
   if (const int sig = g_signal.load()) return 128 + sig;
   if (!a.report.empty()) {
-    ehs::write_report({out}, a.report);
+    ehs::write_dir_atomic(a.report, "--report", [&](const std::string& dir) { ehs::write_report({out}, dir); });
     std::fprintf(stderr, "report: %s/report.md, %s/report.html\n", a.report.c_str(), a.report.c_str());
   }
   if (doc["tuned"]["all_diverged"].get<bool>()) {
@@ -545,6 +587,7 @@ int cmd_batch(const BatchArgs& a) {
 #endif
   ehs::Batch b = ehs::load_batch(a.file);  // validates everything before any work
   if (!a.out_dir.empty()) b.out_dir = a.out_dir;
+  ehs::check_output_dir(b.out_dir, a.out_dir.empty() ? a.file + ": /out_dir" : "--out-dir");
   if (a.merge) return cmd_batch_merge(b, a);
   if (a.shard.empty()) return batch_exit_code(b, run_batch_cli(b, a));
   const ehs::Shard sh = ehs::parse_shard(a.shard);
@@ -568,6 +611,7 @@ int cmd_pareto(const BatchArgs& a) {
   po.w_max = a.w_max;
   po.out_dir = a.out_dir;
   po.threads = a.threads;
+  if (!a.out_dir.empty()) ehs::check_output_dir(a.out_dir, "--out-dir");
   const ehs::ParetoPlan plan = ehs::plan_pareto(a.file, po);
   const ehs::BatchReport r = run_batch_cli(plan.batch, a);
   const auto [pj, pm] = ehs::write_pareto(plan, r);
@@ -730,7 +774,7 @@ int cmd_summary(const std::vector<std::string>& files) {
 }
 
 int cmd_report(const std::vector<std::string>& files, const std::string& out) {
-  ehs::write_report(files, out);
+  ehs::write_dir_atomic(out, "--out", [&](const std::string& dir) { ehs::write_report(files, dir); });
   std::fprintf(stderr, "report: %s/report.md, %s/report.html\n", out.c_str(), out.c_str());
   return 0;
 }
@@ -738,6 +782,7 @@ int cmd_report(const std::vector<std::string>& files, const std::string& out) {
 int cmd_export(const std::string& file, const std::string& format, const std::string& out) {
   const ehs::ExportFormat fmt = ehs::parse_export_format(format);
   std::string name;
+  if (!out.empty()) ehs::check_output_file(out, "--out");
   const ehs::FuzzySpec f = ehs::load_fuzzy_for_export(file, &name);
   if (out.empty()) std::cout << ehs::export_string(f, fmt, name);
   else ehs::write_export_file(f, fmt, out, name);
@@ -839,7 +884,7 @@ int run(int argc, char** argv) {
   auto* batch = app.add_subcommand("batch", "Run a jobs file of tuning jobs concurrently, resumably; write a summary");
   batch->add_option("jobs", batch_args.file, "Jobs JSON ({\"jobs\": [...]} and/or {\"configs\", \"methods\", \"seeds\"})")->required();
   batch->add_option("--out-dir", batch_args.out_dir, "Output folder (default: the jobs file's out_dir, else results/batch/<jobs-stem>)");
-  batch->add_option("--threads", batch_args.threads, "Cores to use (default: all)")->check(CLI::NonNegativeNumber);
+  batch->add_option("--threads", batch_args.threads, "Cores to use (default: all; at most 256)")->check(threads_check());
   batch->add_flag("--force", batch_args.force, "Redo every job, even one whose output is complete and up to date");
   batch->add_flag("--quiet,-q", batch_args.quiet, "No job lines and no progress line");
   batch->add_option("--shard", batch_args.shard, "Run only shard K of N (K/N, 0 <= K < N; jobs assigned by a stable hash of their names); writes summary.shard-K-of-N.json");
@@ -849,25 +894,25 @@ int run(int argc, char** argv) {
   auto* pareto = app.add_subcommand("pareto", "Tune one config for K chattering weights; write the MSE/chattering Pareto front");
   pareto->add_option("config", pareto_args.file, "Config JSON to tune (its fuzzy section is the start)")->required();
   pareto->add_option("--method,-m", pareto_args.method, "Optimization method (an NLopt one: see `ehstune methods`)")->required();
-  pareto->add_option("--weights", pareto_args.weights, "K >= 2 weights: 0 and K-1 log-spaced from W/1000 to W")->required()->check(CLI::Range(2, 1000));
-  pareto->add_option("--w-max", pareto_args.w_max, "W, the largest weight (m² per V/s; default 10 * MSE / chattering of the start point)")->check(CLI::PositiveNumber);
+  pareto->add_option("--weights", pareto_args.weights, "K >= 2 weights: 0 and K-1 log-spaced from W/1000 to W")->required()->check(whole_in(2, 1000));
+  pareto->add_option("--w-max", pareto_args.w_max, "W, the largest weight (m² per V/s; default 10 * MSE / chattering of the start point)")->check(finite_number(true));
   pareto->add_option("--out-dir", pareto_args.out_dir, "Output folder (default results/pareto/<config-stem>.<method>)");
-  pareto->add_option("--seed", pareto_args.seed, "Seed for multi-start points and stochastic methods")->capture_default_str();
-  pareto->add_option("--starts", pareto_args.starts, "Multi-start: K seeded starting points per weight")->check(CLI::PositiveNumber)->capture_default_str();
-  pareto->add_option("--max-evals", pareto_args.max_evals, "Evaluation budget per start")->check(CLI::PositiveNumber)->capture_default_str();
-  pareto->add_option("--threads", pareto_args.threads, "Cores to use (default: all)")->check(CLI::NonNegativeNumber);
+  pareto->add_option("--seed", pareto_args.seed, "Seed for multi-start points and stochastic methods")->check(kSeedCheck)->capture_default_str();
+  pareto->add_option("--starts", pareto_args.starts, "Multi-start: K seeded starting points per weight")->check(whole_in(1, kMaxInt))->capture_default_str();
+  pareto->add_option("--max-evals", pareto_args.max_evals, "Evaluation budget per start")->check(whole_in(1, kMaxInt))->capture_default_str();
+  pareto->add_option("--threads", pareto_args.threads, "Cores to use (default: all; at most 256)")->check(threads_check());
   pareto->add_flag("--force", pareto_args.force, "Redo every weight, even one whose output is complete and up to date");
   pareto->add_flag("--quiet,-q", pareto_args.quiet, "No job lines and no progress line");
 
   SweepArgs sweep_args;
   auto* sweep = app.add_subcommand("sweep", "Monte-Carlo sweep: simulate one config on N sampled plant variations; write the metric distribution");
   sweep->add_option("config", sweep_args.config, "Config or tuned-result JSON")->required();
-  sweep->add_option("--samples,-n", sweep_args.samples, "N Latin-hypercube samples (1 to 1000000)")->capture_default_str();
-  sweep->add_option("--seed", sweep_args.seed, "Latin-hypercube seed")->capture_default_str();
+  sweep->add_option("--samples,-n", sweep_args.samples, "N Latin-hypercube samples (1 to 1000000)")->check(whole_in(1, ehs::SweepOptions::kMaxSamples))->capture_default_str();
+  sweep->add_option("--seed", sweep_args.seed, "Latin-hypercube seed")->check(kSeedCheck)->capture_default_str();
   sweep->add_option("--range", sweep_args.ranges,
                     "KEY=RANGE, repeatable: plant.kv=±5% or plant.Ps=[6.2e6,7.8e6] (default: the config's scenarios sample ranges)")
       ->allow_extra_args(false);
-  sweep->add_option("--threads", sweep_args.threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  sweep->add_option("--threads", sweep_args.threads, "Threads (default: all cores; at most 256)")->check(threads_check());
   sweep->add_option("--out,-o", sweep_args.out, "Sweep JSON (default results/sweep/<config-stem>.json)");
   sweep->add_flag("--force", sweep_args.force, "Overwrite an existing default output file");
   sweep->add_flag("--quiet,-q", sweep_args.quiet, "No progress line and no summary");
@@ -879,7 +924,7 @@ int run(int argc, char** argv) {
   dakota->add_option("results", dakota_args.results, "Dakota results file to write");
   dakota->add_option("--config,-c", dakota_args.config, "Base config (or tuned result) JSON (default: $EHSTUNE_CONFIG)");
   dakota->add_flag("--list", dakota_args.list, "Print the Dakota variables block (free parameters, initial point, bounds) and the response names");
-  dakota->add_option("--threads", dakota_args.driver.threads, "Threads per driver run (Dakota runs the evaluations concurrently)")->check(CLI::PositiveNumber)->capture_default_str();
+  dakota->add_option("--threads", dakota_args.driver.threads, "Threads per driver run (Dakota runs the evaluations concurrently)")->check(threads_check(false))->capture_default_str();
   dakota->add_option("--on-divergence", dakota_on_divergence, "fail: write FAIL for Dakota's failure_capture; penalty: write the values")->check(CLI::IsMember({"fail", "penalty"}))->capture_default_str();
 
   int mpi_rank = 0;
@@ -890,7 +935,10 @@ int run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (mpi_rank != 0) return e.get_exit_code() == 0 ? 0 : 2;  // rank 0 prints it
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line, like every other error (CLI11 adds "Run with --help" on a second line).
+    std::cerr << "ehstune: error: " << ehs::one_line(ehs::clip(e.what(), 400)) << "\n";
+    return 2;
   }
   try {
     if (*sim) return cmd_simulate(sim_file, trace_file);

@@ -1,11 +1,15 @@
 #include "ehs/config/config.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+
+#include "ehs/io/input_file.hpp"
 
 namespace ehs {
 
@@ -50,14 +54,18 @@ std::string fmt_num(double v) {
   return os.str();
 }
 
-/// A SAX pass that only tracks the JSON pointer of the value being parsed, to say where a
-/// syntax error or a number overflow ("1e999") is. Run only after the DOM parse failed.
-class PathTracker final : public nlohmann::json_sax<nlohmann::json> {
+/// The strict pass over JSON text before the DOM parse (which would accept what it rejects):
+/// tracks the JSON pointer of the value being parsed, to say where a syntax error or a number
+/// overflow ("1e999") is, and rejects a duplicate key and nesting deeper than kMaxJsonDepth
+/// (nlohmann's SAX parser is iterative, so a 70 000-deep document never reaches the recursive
+/// DOM code).
+class StrictSax final : public nlohmann::json_sax<nlohmann::json> {
  public:
   std::string error_path = "/";
   std::string error_what;
-  int error_id = 0;
+  int error_id = 0;  ///< nlohmann's parse error id, or kDuplicate / kTooDeep
   std::string error_token;
+  static constexpr int kDuplicate = -1, kTooDeep = -2;
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -66,40 +74,35 @@ class PathTracker final : public nlohmann::json_sax<nlohmann::json> {
   bool number_float(number_float_t, const string_t&) override { return value(); }
   bool string(string_t&) override { return value(); }
   bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override {
-    levels_.push_back({false, 0, {}, false});
-    return true;
-  }
+  bool start_object(std::size_t) override { return push(false); }
   bool key(string_t& k) override {
-    levels_.back().key = k;
-    levels_.back().pending = true;
+    auto& l = levels_.back();
+    l.key = k;
+    l.pending = true;
+    if (!l.keys.insert(k).second) {
+      error_path = path();
+      error_id = kDuplicate;
+      return false;
+    }
     return true;
   }
   bool end_object() override {
     levels_.pop_back();
     return value();
   }
-  bool start_array(std::size_t) override {
-    levels_.push_back({true, 0, {}, true});
-    return true;
-  }
+  bool start_array(std::size_t) override { return push(true); }
   bool end_array() override {
     levels_.pop_back();
     return value();
   }
   bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception& ex) override {
-    std::string p;
-    for (const auto& l : levels_) {
-      if (l.array) p += "/" + std::to_string(l.index);
-      else if (l.pending) p += "/" + pointer_escape(l.key);
-      else break;
-    }
-    error_path = p.empty() ? "/" : p;
+    error_path = path();
     error_id = ex.id;
-    error_token = last_token;
+    error_token = clip(last_token);
     error_what = ex.what();
     // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
     if (const auto pos = error_what.find("] "); pos != std::string::npos) error_what = error_what.substr(pos + 2);
+    error_what = clip(error_what, 240);
     return false;
   }
 
@@ -109,7 +112,26 @@ class PathTracker final : public nlohmann::json_sax<nlohmann::json> {
     std::size_t index;
     std::string key;
     bool pending;  ///< object: a key was read and its value is not complete yet
+    std::set<std::string> keys;
   };
+  bool push(bool array) {
+    if (levels_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      error_path = path();
+      error_id = kTooDeep;
+      return false;
+    }
+    levels_.push_back({array, 0, {}, array, {}});
+    return true;
+  }
+  std::string path() const {
+    std::string p;
+    for (const auto& l : levels_) {
+      if (l.array) p += "/" + std::to_string(l.index);
+      else if (l.pending) p += "/" + pointer_escape(clip(l.key, 40));
+      else break;
+    }
+    return p.empty() ? "/" : clip(p, 160);
+  }
   bool value() {
     if (!levels_.empty()) {
       if (levels_.back().array) ++levels_.back().index;
@@ -123,35 +145,34 @@ class PathTracker final : public nlohmann::json_sax<nlohmann::json> {
 }  // namespace
 
 nlohmann::json read_json_file(const std::string& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw ConfigError(file + ": cannot be read: is a directory (expected a readable JSON file)");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw ConfigError(file + ": cannot be read: " + (err ? std::strerror(err) : "open failed") +
-                      " (expected a readable JSON file)");
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ConfigError(file + ": cannot be read: read error (expected a readable JSON file)");
-  return parse_json_text(ss.str(), file);
+  return parse_json_text(read_input_file(file, "a readable JSON file", kMaxJsonBytes), file);
 }
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw ConfigError(file + ": /: is empty (expected a JSON object)");
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    // Parse again, tracking the path, to say where the error is.
-    PathTracker t;
-    nlohmann::json::sax_parse(text, &t);
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw ConfigError(file + ":" + std::to_string(line) + ": /: not valid JSON: a NUL byte at offset " + std::to_string(nul) +
+                      " (expected UTF-8 text without NUL bytes)");
+  }
+  StrictSax t;
+  if (!nlohmann::json::sax_parse(text, &t)) {
+    if (t.error_id == StrictSax::kDuplicate)
+      throw ConfigError(file + ": " + t.error_path + ": duplicate key (expected each key at most once in an object)");
+    if (t.error_id == StrictSax::kTooDeep)
+      throw ConfigError(file + ": " + t.error_path + ": nests deeper than " + std::to_string(kMaxJsonDepth) +
+                        " arrays and objects (expected at most " + std::to_string(kMaxJsonDepth) + " levels)");
     if (t.error_id == 406)  // number overflow: 1e999 and the like
       throw ConfigError(file + ": " + t.error_path + ": is not finite: " + t.error_token +
                         " overflows a double (expected a finite number)");
     throw ConfigError(file + ": " + t.error_path + ": not valid JSON: " +
                       (t.error_what.empty() ? std::string("parse error") : t.error_what));
+  }
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // not reached: the strict pass accepted it
+    throw ConfigError(file + ": /: not valid JSON: " + clip(e.what(), 240));
   }
 }
 
@@ -243,6 +264,9 @@ static SupplyFluctuation parse_supply(JsonReader r) {
   s.phase = r.number("phase", 0.0);
   s.hold_s = r.number("hold_s", 1.0, JsonReader::positive());
   s.seed = r.unsigned_integer("seed", 0);
+  // The random profile mixes the seed into the upper 32 bits of its draw counter.
+  if (s.seed > 0xFFFFFFFFull)
+    r.fail("seed", "is " + std::to_string(s.seed) + " (expected an integer from 0 to 4294967295)");
   r.finish();
   return s;
 }
@@ -406,10 +430,17 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
       s.fail("dt", os.str());
     }
     sp.horizon_s = s.number("horizon_s", 2.0 * M_PI / c.spec.trajectory.omega, JsonReader::positive());
-    if (sp.horizon_s / tc > 1e8) s.fail("horizon_s", "is over 1e8 controller periods (expected a shorter horizon)");
+    // A horizon the file does not give is one period of x_d: its errors blame omega.
+    const bool horizon_given = s.has("horizon_s");
+    auto fail_horizon = [&](const std::string& tail) {
+      if (horizon_given) s.fail("horizon_s", "is " + fmt_num(sp.horizon_s) + " s, " + tail + ")");
+      throw ConfigError(file + ": " + r.child_path("trajectory") + "/omega: is " + fmt_num(c.spec.trajectory.omega) +
+                        " rad/s, so the default horizon_s = 2*pi/omega = " + fmt_num(sp.horizon_s) + " s is " + tail +
+                        ", a larger omega or an explicit horizon_s)");
+    };
+    if (sp.horizon_s / tc > 1e8) fail_horizon("over 1e8 controller periods (expected a shorter horizon");
     if (std::floor(sp.horizon_s / tc + 1e-9) * m > 1e9)
-      s.fail("horizon_s", "is " + fmt_num(sp.horizon_s) + " s, over 1e9 plant steps of dt = " + fmt_num(sp.dt) +
-                              " s (expected a shorter horizon or a larger dt)");
+      fail_horizon("over 1e9 plant steps of dt = " + fmt_num(sp.dt) + " s (expected a shorter horizon, a larger dt");
     sp.t_start = s.number("t_start", 0.0, JsonReader::non_negative());
     if (!(sp.t_start < sp.horizon_s)) {
       std::ostringstream os;
@@ -424,6 +455,11 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   {
     // The random supply profile draws floor(t/hold_s) as a 64-bit integer.
     const auto& sf = c.spec.plant.supply;
+    // sin(2*pi*f*t + phase) over the horizon: 2*pi*f*t must stay finite (f = 1e308 is inf).
+    if (sf.profile == FluctuationProfile::sine && !std::isfinite(2.0 * M_PI * sf.frequency_hz * c.spec.sim.horizon_s + sf.phase))
+      throw ConfigError(file + ": " + r.child_path("plant") + "/supply_fluctuation/frequency_hz: is " + fmt_num(sf.frequency_hz) +
+                        " Hz, so 2*pi*f*t overflows within horizon_s = " + fmt_num(c.spec.sim.horizon_s) +
+                        " s (expected a frequency of sensible magnitude)");
     if (sf.profile == FluctuationProfile::random && !(c.spec.sim.horizon_s / sf.hold_s < 1e15))
       throw ConfigError(file + ": " + r.child_path("plant") + "/supply_fluctuation/hold_s: is " + fmt_num(sf.hold_s) +
                         " s, over 1e15 draws in horizon_s = " + fmt_num(c.spec.sim.horizon_s) +

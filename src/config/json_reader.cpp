@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ehs/io/input_file.hpp"
+
 namespace ehs {
 
 std::string one_line(const std::string& s) {
@@ -27,7 +29,8 @@ std::string one_line(const std::string& s) {
   return out;
 }
 
-ConfigError::ConfigError(const std::string& what) : std::runtime_error(one_line(what)) {}
+// A last guard on the length (every quote is clipped where it is made): 2000 characters.
+ConfigError::ConfigError(const std::string& what) : std::runtime_error(clip(one_line(what), 2000)) {}
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -91,7 +94,7 @@ JsonReader::JsonReader(const nlohmann::json& j, std::string file, std::string pa
   if (!j_.is_object()) fail_here("is " + json_type_name(j_) + " (expected an object)");
 }
 
-std::string JsonReader::child_path(const std::string& key) const { return path_ + "/" + pointer_escape(key); }
+std::string JsonReader::child_path(const std::string& key) const { return path_ + "/" + pointer_escape(clip(key)); }
 
 void JsonReader::fail(const std::string& key, const std::string& what) const {
   throw ConfigError(file_ + ": " + child_path(key) + ": " + what);
@@ -102,9 +105,10 @@ void JsonReader::fail_here(const std::string& what) const {
 }
 
 void JsonReader::fail_missing(const std::string& key, const std::string& expected) const {
+  if (const auto* v = find(key)) fail(key, "is " + json_type_name(*v) + " (expected " + expected + ")");  // e.g. null
   for (auto it = j_.begin(); it != j_.end(); ++it) {
     const std::string& k = it.key();
-    if (k.empty() || k[0] == '_' || used_.count(k)) continue;
+    if (k.empty() || k[0] == '_' || k == key || used_.count(k)) continue;
     if (closest_name(k, {key}) == key)
       fail(k, "unknown key; did you mean \"" + key + "\"? (" + key + " is missing: expected " + expected + ")");
   }
@@ -147,7 +151,7 @@ static bool in_range(double v, const JsonReader::Range& r) {
 double JsonReader::number_required(const std::string& key, Range r) {
   used_.insert(key);
   const auto* v = find(key);
-  if (!v || v->is_null()) fail_missing(key, describe(r));
+  if (!v) fail_missing(key, describe(r));
   if (!v->is_number()) fail(key, "is " + json_type_name(*v) + " (expected " + describe(r) + ")");
   const double x = v->get<double>();
   if (!std::isfinite(x)) fail(key, "is not finite (expected " + describe(r) + ")");
@@ -156,7 +160,7 @@ double JsonReader::number_required(const std::string& key, Range r) {
 }
 
 double JsonReader::number(const std::string& key, double def, Range r) {
-  if (!has_value(key)) {
+  if (!has(key)) {
     used_.insert(key);
     return def;
   }
@@ -166,7 +170,7 @@ double JsonReader::number(const std::string& key, double def, Range r) {
 std::uint64_t JsonReader::unsigned_integer(const std::string& key, std::uint64_t def) {
   used_.insert(key);
   const auto* v = find(key);
-  if (!v || v->is_null()) return def;
+  if (!v) return def;
   if (v->is_number_unsigned()) return v->get<std::uint64_t>();
   if (v->is_number_integer() && v->get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(v->get<std::int64_t>());
   if (v->is_number_float()) {
@@ -179,7 +183,7 @@ std::uint64_t JsonReader::unsigned_integer(const std::string& key, std::uint64_t
 bool JsonReader::boolean(const std::string& key, bool def) {
   used_.insert(key);
   const auto* v = find(key);
-  if (!v || v->is_null()) return def;
+  if (!v) return def;
   if (!v->is_boolean()) fail(key, "is " + json_type_name(*v) + " (expected true or false)");
   return v->get<bool>();
 }
@@ -187,7 +191,7 @@ bool JsonReader::boolean(const std::string& key, bool def) {
 std::string JsonReader::string(const std::string& key, const std::string& def) {
   used_.insert(key);
   const auto* v = find(key);
-  if (!v || v->is_null()) return def;
+  if (!v) return def;
   if (!v->is_string()) fail(key, "is " + json_type_name(*v) + " (expected a string)");
   return v->get<std::string>();
 }
@@ -199,13 +203,13 @@ std::string JsonReader::choice(const std::string& key, const std::string& def, s
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + ("\"" + n + "\"");
   const std::string near = closest_name(s, names);
-  fail(key, "is \"" + s + "\" (expected one of " + list + ")" + (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
+  fail(key, "is \"" + clip(s) + "\" (expected one of " + list + ")" + (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key, const std::vector<double>& def) {
   used_.insert(key);
   const auto* v = find(key);
-  if (!v || v->is_null()) return def;
+  if (!v) return def;
   if (!v->is_array()) fail(key, "is " + json_type_name(*v) + " (expected an array of numbers)");
   std::vector<double> out;
   out.reserve(v->size());
@@ -241,7 +245,7 @@ void JsonReader::finish() const {
     const std::string& k = it.key();
     if (!k.empty() && k[0] == '_') continue;
     if (used_.count(k)) continue;
-    const std::string near = closest_name(k, known);
+    const std::string near = k.size() > kMaxQuote ? std::string() : closest_name(k, known);
     std::string list;
     for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
     fail(k, "unknown key" + (near.empty() ? std::string() : "; did you mean \"" + near + "\"?") +

@@ -1,5 +1,7 @@
 #include "ehs/config/scenarios.hpp"
 
+#include "ehs/io/input_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -155,7 +157,7 @@ std::vector<Scenario> parse_group(const nlohmann::json& g, const nlohmann::json&
     const std::uint64_t seed = r.unsigned_integer("seed", 0);
     const auto& ranges = r.raw("ranges");
     if (!ranges.is_object() || ranges.empty())
-      r.fail("ranges", "is " + json_type_name(ranges) + " (expected an object {\"plant.kv\": [lo, hi] or \"±P%\", ...})");
+      r.fail("ranges", "is " + (ranges.is_object() ? std::string("an empty object") : json_type_name(ranges)) + " (expected an object {\"plant.kv\": [lo, hi] or \"±P%\", ...})");
     std::vector<SampleRange> rs;
     for (auto it = ranges.begin(); it != ranges.end(); ++it)
       rs.push_back(parse_sample_range(it.key(), it.value(), base, file + ": " + sp + "/ranges/" + pointer_escape(it.key())));
@@ -200,7 +202,7 @@ SampleRange parse_sample_range(const std::string& key, const nlohmann::json& val
   const auto& b = base[rg.pointer];
   rg.nominal = b.get<double>();
   rg.integer = b.is_number_integer() || b.is_number_unsigned();
-  const std::string bad = "is " + (val.is_string() ? "\"" + val.get<std::string>() + "\"" : json_type_name(val)) +
+  const std::string bad = "is " + (val.is_string() ? "\"" + clip(val.get<std::string>()) + "\"" : json_type_name(val)) +
                           " (expected [lo, hi] or \"±P%\")";
   if (val.is_array() && val.size() == 2 && val[0].is_number() && val[1].is_number()) {
     rg.lo = val[0].get<double>();
@@ -211,7 +213,7 @@ SampleRange parse_sample_range(const std::string& key, const nlohmann::json& val
     if (s.rfind(pm, 0) == 0) s = s.substr(pm.size());
     else if (s.rfind("+-", 0) == 0) s = s.substr(2);
     else fail_at(bad);
-    if (s.empty() || s.back() != '%') fail_at(bad);
+    if (s.empty() || s.back() != '%' || s.find_first_not_of("0123456789.eE+-%") != std::string::npos) fail_at(bad);  // decimal only
     char* end = nullptr;
     const double pct = std::strtod(s.c_str(), &end);
     if (end != s.c_str() + s.size() - 1 || !(pct >= 0) || !std::isfinite(pct)) fail_at(bad);
@@ -226,11 +228,11 @@ SampleRange parse_sample_range(const std::string& key, const nlohmann::json& val
     os << "has lo = " << rg.lo << " > hi = " << rg.hi << " (expected lo <= hi)";
     fail_at(os.str());
   }
-  // An integer key (the random seed) is drawn as floor(max(0, v)) in 64 bits.
-  if (rg.integer && !(rg.hi < 18446744073709551616.0)) {
+  // An integer key (the random seed) is drawn as floor(max(0, v)); a seed is below 2^32.
+  if (rg.integer && !(rg.hi < 4294967296.0)) {
     std::ostringstream os;
     os.precision(12);
-    os << "has hi = " << rg.hi << " (expected an integer range below 2^64)";
+    os << "has hi = " << rg.hi << " (expected an integer range below 2^32, the seed range)";
     fail_at(os.str());
   }
   return rg;

@@ -1,5 +1,7 @@
 #include "ehs/dakota/driver.hpp"
 
+#include "ehs/io/input_file.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -62,8 +64,9 @@ void numeric_keys(const nlohmann::json& j, const std::string& prefix, std::vecto
   }
 }
 
+/// A finite decimal number (strtod alone would also take hex, "inf" and "nan").
 bool parse_number(const std::string& s, double& v) {
-  if (s.empty()) return false;
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   errno = 0;
   char* end = nullptr;
   v = std::strtod(s.c_str(), &end);
@@ -172,7 +175,7 @@ Config Driver::config_for(const ParameterSet& s, const std::string& file) const 
       fail_at(file, v.line, "variable \"" + one_line(v.descriptor) + "\" appears twice (expected each descriptor once)");
     double x = 0;
     if (!parse_number(v.value, x))
-      fail_at(file, v.line, "variable \"" + one_line(v.descriptor) + "\" is \"" + one_line(v.value) +
+      fail_at(file, v.line, "variable \"" + one_line(v.descriptor) + "\" is \"" + one_line(clip(v.value)) +
                                 "\" (expected a finite number)");
     std::size_t idx = names_.size();
     for (std::size_t i = 0; i < names_.size(); ++i)
@@ -228,6 +231,16 @@ Config Driver::config_for(const ParameterSet& s, const std::string& file) const 
         if (msg.rfind(head, 0) == 0)
           fail_at(file, o.var->line, "variable \"" + o.var->descriptor + "\": " + msg.substr(head.size()));
       }
+      // A derived check (plant coefficients, horizon): the first variable under the path it names.
+      const std::size_t at = msg.find(": ", file.size() + 2);
+      const std::string where = msg.rfind(file + ": /", 0) == 0 && at != std::string::npos
+                                    ? msg.substr(file.size() + 2, at - file.size() - 2)
+                                    : std::string();
+      for (const Override& o : overrides)
+        if (!where.empty() && (where == "/" || o.pointer.rfind(where + "/", 0) == 0))
+          fail_at(file, o.var->line, "variable \"" + o.var->descriptor + "\" gives " + msg.substr(file.size() + 2));
+      if (!overrides.empty())
+        fail_at(file, overrides.front().var->line, "the variables of this set give " + msg.substr(std::min(msg.size(), file.size() + 2)));
       throw;
     }
   };
@@ -360,6 +373,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (o.params.empty() || o.results.empty())
     throw ConfigError("dakota-driver: expected PARAMS RESULTS (Dakota appends them to the analysis driver's command), or --list");
+  check_output_file(o.results, "dakota-driver: RESULTS");  // before any work: never a device or FIFO
   const ParamsFile p = read_params(o.params);
   std::vector<std::string> notes;
   const std::vector<EvalResults> r = d.evaluate(p, &notes);

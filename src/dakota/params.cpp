@@ -1,5 +1,7 @@
 #include "ehs/dakota/params.hpp"
 
+#include "ehs/io/input_file.hpp"
+
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -268,11 +270,7 @@ ParamsFile parse_params(const std::string& text, const std::string& file) {
 }
 
 ParamsFile read_params(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file + ": cannot be read (expected a Dakota parameters file)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_params(ss.str(), file);
+  return parse_params(read_input_file(file, "a Dakota parameters file", kMaxParamsBytes), file);
 }
 
 std::string format_results(const std::vector<EvalResults>& evals, bool batch) {

@@ -1,18 +1,28 @@
 #include "ehs/io/atomic_file.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "ehs/io/input_file.hpp"
 
 namespace ehs {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
+  if (path.empty() || path.back() == '/') throw OutputError(path + ": cannot be written: is not a file name");
+  // Never a device, FIFO or socket (nor a symlink to one): a symlink to a regular file is
+  // followed, so the link stays and its target is replaced.
+  const std::string real = output_target(path);
+  const fs::path target(real);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -39,10 +49,69 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     throw OutputError(path + ": cannot be written: " + std::strerror(err));
   }
   ::chmod(tmpl.c_str(), 0644);
-  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+  try {
+    output_target(path);  // again: something may have appeared there meanwhile
+  } catch (...) {
+    ::unlink(tmpl.c_str());
+    throw;
+  }
+  if (std::rename(tmpl.c_str(), real.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmpl.c_str());
     throw OutputError(path + ": cannot be written: " + std::strerror(err));
+  }
+}
+
+void write_dir_atomic(const std::string& out_dir, const std::string& option,
+                      const std::function<void(const std::string&)>& fill) {
+  namespace fs = std::filesystem;
+  std::string clean = out_dir;
+  while (clean.size() > 1 && clean.back() == '/') clean.pop_back();
+  check_output_dir(clean, option);
+  const fs::path out(clean);
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  // The folders this call creates (removed again on failure), outermost last.
+  std::vector<fs::path> made;
+  for (fs::path a = parent; !a.empty() && !fs::exists(a); a = a.parent_path()) {
+    made.push_back(a);
+    if (!a.has_parent_path() || a.parent_path() == a) break;
+  }
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  std::string tmpl = (parent / ("." + out.filename().string() + ".XXXXXX")).string();
+  auto undo = [&] {
+    std::error_code e2;
+    fs::remove_all(tmpl, e2);
+    for (const auto& d : made) fs::remove(d, e2);  // only if empty
+  };
+  if (!::mkdtemp(tmpl.data())) {
+    const int err = errno;
+    undo();
+    throw OutputError(clean + ": cannot be written: " + std::strerror(err));
+  }
+  ::chmod(tmpl.c_str(), 0755);
+  try {
+    fill(tmpl);
+    if (!fs::exists(out)) {
+      if (std::rename(tmpl.c_str(), clean.c_str()) != 0)
+        throw OutputError(clean + ": cannot be written: " + std::strerror(errno));
+    } else {
+      // An existing folder keeps what else it holds; each new file replaces its namesake.
+      for (const auto& e : fs::directory_iterator(tmpl)) {
+        const fs::path to = out / e.path().filename();
+        output_target(to.string());
+        if (std::rename(e.path().c_str(), to.c_str()) != 0)
+          throw OutputError(to.string() + ": cannot be written: " + std::strerror(errno));
+      }
+      fs::remove(tmpl, ec);
+    }
+  } catch (...) {
+    // A failure on a full file system is an output error, whatever the writer said.
+    struct statvfs vs {};
+    const bool full = ::statvfs(tmpl.c_str(), &vs) == 0 && vs.f_bavail == 0;
+    undo();
+    if (full) throw OutputError(clean + ": cannot be written: " + std::strerror(ENOSPC) + " (nothing written)");
+    throw;
   }
 }
 

@@ -1,5 +1,9 @@
 #include "ehs/sim/simulator.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace ehs {
 
 bool same_tables(const SimSpec& a, const SimSpec& b) {
@@ -34,9 +38,18 @@ Metrics simulate_metrics(const SimSpec& spec, const TskCompensator<double>* fuzz
 
 Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy, std::vector<TraceRow>& trace) {
   trace.clear();
+  if (spec.last_sample() + 1 > kMaxTraceRows)
+    throw std::length_error("simulate_trace: " + std::to_string(spec.last_sample() + 1) + " rows, over the limit of " +
+                            std::to_string(kMaxTraceRows));
   trace.reserve(spec.last_sample() + 1);
+  // A diverging run can reach inf/NaN (a huge dead-zone slope makes v infinite before x
+  // leaves x_limit): the trace ends at the last row whose every value is finite.
+  bool finite = true;
   return simulate<double>(spec, fuzzy, [&](const Sample<double>& s) {
-    trace.push_back({s.t, s.X[0], s.xd[0], s.e, s.de, s.u, s.v, s.ps});
+    if (!finite) return;
+    const TraceRow r{s.t, s.X[0], s.xd[0], s.e, s.de, s.u, s.v, s.ps};
+    for (const double v : {r.t, r.x, r.x_d, r.e, r.de, r.u, r.v, r.Ps}) finite = finite && std::isfinite(v);
+    if (finite) trace.push_back(r);
   });
 }
 

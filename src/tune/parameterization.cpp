@@ -75,6 +75,17 @@ Parameterization::Parameterization(const FuzzySpec& start, const TuningSpec& t, 
         x0_.push_back(c[k] - c[k - 1]);
       }
     }
+    const std::string bound_key = std::string("/tuning/bounds/max_center_") + (g == Group::centers_e ? "e" : "de");
+    for (std::size_t i = b.offset; i < x0_.size(); ++i) {
+      if (!std::isfinite(lower_[i]) || !std::isfinite(upper_[i]))
+        fail(g, "the tuning bound " + num(b.bound) + " overflows the search interval of free value " +
+                    std::to_string(i - b.offset) + " (expected " + bound_key + " of sensible magnitude)");
+      if (lower_[i] > upper_[i])
+        fail(g, "has " + std::to_string(c.size()) + " centres, too many for the tuning bound " + num(b.bound) +
+                    " with gaps of " + num(b.gap) + ": free value " + std::to_string(i - b.offset) + " would need " +
+                    num(lower_[i]) + " <= x <= " + num(upper_[i]) + " (expected a larger " + bound_key +
+                    " or a smaller /tuning/bounds/min_gap_fraction)");
+    }
     for (std::size_t i = b.offset; i < x0_.size(); ++i)
       if (x0_[i] < lower_[i] * (1 - 1e-12) || x0_[i] > upper_[i] * (1 + 1e-12))
         fail(g, "start value " + num(x0_[i]) + " (free value " + std::to_string(i - b.offset) + ") is outside [" +
@@ -106,6 +117,8 @@ Parameterization::Parameterization(const FuzzySpec& start, const TuningSpec& t, 
       b.count = b.size;
       x0_.insert(x0_.end(), start.outputs.begin(), start.outputs.end());
     }
+    if (!std::isfinite(b.bound))
+      fail(Group::outputs, "give the tuning bound " + num(b.bound) + " (expected /tuning/bounds/max_output of sensible magnitude)");
     for (std::size_t k = 0; k < b.count; ++k) {
       lower_.push_back(-b.bound);
       upper_.push_back(b.bound);

@@ -152,8 +152,13 @@ struct TraceRow {
   double t, x, x_d, e, de, u, v, Ps;
 };
 
+/// Most rows a trace may hold (simulate_trace throws std::length_error beyond; the CLI says
+/// so at /simulation/horizon_s before the run): 10^6 rows, 64 MB in memory, ~150 MB of CSV.
+inline constexpr std::size_t kMaxTraceRows = 1000000;
+
 /// double-precision entry points (compiled once in src/sim/simulator.cpp).
 Metrics simulate_metrics(const SimSpec& spec, const TskCompensator<double>* fuzzy);
+/// The trace stops at the last row whose values are all finite (a diverging run).
 Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy, std::vector<TraceRow>& trace);
 
 }  // namespace ehs

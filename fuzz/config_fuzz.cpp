@@ -5,6 +5,7 @@
 // report, or a ConfigError message that is not one line is a finding. Inputs that load are
 // round-tripped through to_json and run for a few controller periods, so that the numeric core
 // sees every value the loader lets through.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -49,15 +50,24 @@ void exercise(const ehs::Config& c) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  // 1. The text parser with its error-path tracking (what `ehstune` uses on a file).
+  // 1. The strict text parser (what `ehstune` uses on a file): depth limit, duplicate keys,
+  // NUL bytes, error paths. What it rejects never reaches the loader, as in the CLI.
+  nlohmann::json j;
   try {
-    (void)ehs::parse_json_text(text, "fuzz.json");
+    j = ehs::parse_json_text(text, "fuzz.json");
   } catch (const ehs::ConfigError& e) {
     check_message(e);
+    // 2. What nlohmann alone would accept but the strict parser refused (a duplicate key, deep
+    // nesting): the loader must still cope with it, within the depth nlohmann copies safely.
+    j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (j.is_discarded() || text.find_first_of("[{") == std::string::npos) return 0;
+    std::size_t depth = 0, max_depth = 0;
+    for (const char ch : text) {
+      if (ch == '[' || ch == '{') max_depth = std::max(max_depth, ++depth);
+      else if ((ch == ']' || ch == '}') && depth > 0) --depth;
+    }
+    if (max_depth > 256) return 0;
   }
-  // 2. nlohmann's parser without exceptions, then the validating loader.
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return 0;
   try {
     exercise(ehs::parse_config(j, "fuzz.json"));
   } catch (const ehs::ConfigError& e) {

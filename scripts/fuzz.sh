@@ -31,7 +31,8 @@ seeds=build-fuzz/seeds corpus=build-fuzz/corpus findings=build-fuzz/findings
 rm -rf "$seeds"; mkdir -p "$seeds" "$corpus" "$findings"
 find configs tests/data/bad -type f -print0 | while IFS= read -r -d '' f; do cp "$f" "$seeds/$(echo "$f" | tr '/' '_')"; done
 
-# JSON tokens and the config's key names.
+# JSON tokens, the config's key names, and hostile tokens: nesting (the depth limit is 64),
+# duplicate keys, NUL, hex, out-of-range seeds, overflowing frequencies, explicit nulls.
 dict=build-fuzz/json.dict
 cat >"$dict" <<'DICT'
 "{"
@@ -84,6 +85,21 @@ cat >"$dict" <<'DICT'
 "\"\xc2\xb15%\""
 "\"include_nominal\""
 "\"aggregate\""
+"\"_comment\""
+"[[[[[[[[[[[[[[[["
+"]]]]]]]]]]]]]]]]"
+"{\"a\":{\"a\":{\"a\":{\"a\":"
+"}}}}"
+"\"plant\":{},\"plant\":{}"
+"\"Mt\":1,\"Mt\":2"
+"\"_comment\":1,\"_comment\":2"
+"\"type\":\"fl\",\"type\":\"sm\""
+"\x00"
+"0x10"
+"\"seed\":-1"
+"\"seed\":4294967296"
+"\"frequency_hz\":1e308"
+"\"Mt\":null"
 DICT
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"

@@ -587,7 +587,7 @@ int cmd_batch(const BatchArgs& a) {
 #endif
   ehs::Batch b = ehs::load_batch(a.file);  // validates everything before any work
   if (!a.out_dir.empty()) b.out_dir = a.out_dir;
-  ehs::check_output_dir(b.out_dir, a.out_dir.empty() ? a.file + ": /out_dir" : "--out-dir");
+  ehs::check_output_dir(b.out_dir, a.out_dir.empty() ? "out_dir" : "--out-dir");
   if (a.merge) return cmd_batch_merge(b, a);
   if (a.shard.empty()) return batch_exit_code(b, run_batch_cli(b, a));
   const ehs::Shard sh = ehs::parse_shard(a.shard);

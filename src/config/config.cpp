@@ -1,6 +1,7 @@
 #include "ehs/config/config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -97,6 +98,14 @@ class StrictSax final : public nlohmann::json_sax<nlohmann::json> {
   }
   bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception& ex) override {
     error_path = path();
+    // A number that goes on as something else ("0x10", "1.5.2"): the 0 was taken as the value
+    // of the key just read, which is where the error is.
+    const std::string msg = ex.what();
+    const bool bad_number = !last_token.empty() && (std::isdigit(static_cast<unsigned char>(last_token[0])) || last_token[0] == '-') &&
+                            last_token.find_first_not_of("0123456789+-.eE") != std::string::npos &&
+                            msg.find("invalid literal") != std::string::npos;
+    if (bad_number && !levels_.empty() && !levels_.back().array && !levels_.back().pending && !levels_.back().key.empty())
+      error_path = clip((error_path == "/" ? std::string() : error_path) + "/" + pointer_escape(clip(levels_.back().key, 40)), 160);
     error_id = ex.id;
     error_token = clip(last_token);
     error_what = ex.what();

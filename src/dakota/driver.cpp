@@ -236,9 +236,17 @@ Config Driver::config_for(const ParameterSet& s, const std::string& file) const 
       const std::string where = msg.rfind(file + ": /", 0) == 0 && at != std::string::npos
                                     ? msg.substr(file.size() + 2, at - file.size() - 2)
                                     : std::string();
+      std::vector<const Override*> under;
       for (const Override& o : overrides)
-        if (!where.empty() && (where == "/" || o.pointer.rfind(where + "/", 0) == 0))
-          fail_at(file, o.var->line, "variable \"" + o.var->descriptor + "\" gives " + msg.substr(file.size() + 2));
+        if (!where.empty() && (where == "/" || o.pointer.rfind(where + "/", 0) == 0)) under.push_back(&o);
+      if (under.size() == 1)
+        fail_at(file, under[0]->var->line, "variable \"" + under[0]->var->descriptor + "\" gives " + msg.substr(file.size() + 2));
+      if (!under.empty()) {
+        std::string names;
+        for (const Override* o : under)
+          names += (names.empty() ? "" : ", ") + ("\"" + o->var->descriptor + "\" (line " + std::to_string(o->var->line) + ")");
+        fail_at(file, under[0]->var->line, "variables " + names + " give " + msg.substr(file.size() + 2));
+      }
       if (!overrides.empty())
         fail_at(file, overrides.front().var->line, "the variables of this set give " + msg.substr(std::min(msg.size(), file.size() + 2)));
       throw;

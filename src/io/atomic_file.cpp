@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "ehs/config/json_reader.hpp"
 #include "ehs/io/input_file.hpp"
 
 namespace ehs {
@@ -105,10 +106,15 @@ void write_dir_atomic(const std::string& out_dir, const std::string& option,
       }
       fs::remove(tmpl, ec);
     }
+  } catch (const ConfigError&) {
+    undo();
+    throw;
   } catch (...) {
-    // A failure on a full file system is an output error, whatever the writer said.
+    // A failure on a (nearly) full file system is an output error, whatever the writer said
+    // (gnuplot only says it could not write a PNG): less than 64 KiB left where it wrote.
     struct statvfs vs {};
-    const bool full = ::statvfs(tmpl.c_str(), &vs) == 0 && vs.f_bavail == 0;
+    const bool full = ::statvfs(tmpl.c_str(), &vs) == 0 &&
+                      static_cast<unsigned long long>(vs.f_bavail) * vs.f_frsize < (64ull << 10);
     undo();
     if (full) throw OutputError(clean + ": cannot be written: " + std::strerror(ENOSPC) + " (nothing written)");
     throw;

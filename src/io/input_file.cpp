@@ -77,8 +77,7 @@ std::string read_input_file(const std::string& path, const std::string& expected
   if (::fstat(f.fd, &st) != 0) throw ConfigError(head + std::strerror(errno) + tail);
   if (!S_ISREG(st.st_mode)) throw ConfigError(head + kind_of(st.st_mode) + tail);
   auto too_big = [&](std::size_t n) {
-    return ConfigError(head + "is " + (n > max_bytes ? "over " + std::to_string(max_bytes) : std::to_string(n)) +
-                       " bytes, over the limit of " + mib(max_bytes) + tail);
+    return ConfigError(head + "is " + std::to_string(n) + " bytes, over the limit of " + mib(max_bytes) + tail);
   };
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) throw too_big(static_cast<std::size_t>(st.st_size));
   const int flags = ::fcntl(f.fd, F_GETFL);

@@ -368,8 +368,8 @@ TEST_F(Hostile, DakotaValuesAreDecimalAndErrorsCarryTheirLine) {
   // A value that breaks a derived check (the plant coefficients) is reported at its line.
   spit(params, "2 variables\n7e6 plant.Ps\n1e-320 plant.Mt\n1 functions\n1 ASV_1:mse\n0 derivative_variables\n0 analysis_components\n");
   expect_refused({"dakota-driver", params.string(), "r.out", "--config", good}, "params.in:2: variables \"plant.Ps\" (line 2), \"plant.Mt\" (line 3) give /plant: the derived model coefficients are not all finite");
-  spit(params, "1 variables\n4294967296 plant.supply_fluctuation.seed\n1 functions\n1 ASV_1:mse\n0 derivative_variables\n0 analysis_components\n");
-  expect_refused({"dakota-driver", params.string(), "r.out", "--config", good}, "params.in:2: variable \"plant.supply_fluctuation.seed\": is 4294967296 (expected an integer from 0 to 4294967295)");
+  spit(params, "1 variables\n-1 plant.supply_fluctuation.seed\n1 functions\n1 ASV_1:mse\n0 derivative_variables\n0 analysis_components\n");
+  expect_refused({"dakota-driver", params.string(), "r.out", "--config", good}, "params.in:2: variable \"plant.supply_fluctuation.seed\" is -1 (expected a whole number >= 0");
 }
 
 // --- disk full ---

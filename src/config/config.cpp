@@ -273,9 +273,6 @@ static SupplyFluctuation parse_supply(JsonReader r) {
   s.phase = r.number("phase", 0.0);
   s.hold_s = r.number("hold_s", 1.0, JsonReader::positive());
   s.seed = r.unsigned_integer("seed", 0);
-  // The random profile mixes the seed into the upper 32 bits of its draw counter.
-  if (s.seed > 0xFFFFFFFFull)
-    r.fail("seed", "is " + std::to_string(s.seed) + " (expected an integer from 0 to 4294967295)");
   r.finish();
   return s;
 }

@@ -228,17 +228,11 @@ SampleRange parse_sample_range(const std::string& key, const nlohmann::json& val
     os << "has lo = " << rg.lo << " > hi = " << rg.hi << " (expected lo <= hi)";
     fail_at(os.str());
   }
-  // An integer key (the random seed) is drawn as floor(max(0, v)) in 64 bits; a seed is below 2^32.
+  // An integer key (the random seed) is drawn as floor(max(0, v)) in 64 bits.
   if (rg.integer && !(rg.hi < 18446744073709551616.0)) {
     std::ostringstream os;
     os.precision(12);
     os << "has hi = " << rg.hi << " (expected an integer range below 2^64)";
-    fail_at(os.str());
-  }
-  if (rg.integer && !(rg.hi < 4294967296.0)) {
-    std::ostringstream os;
-    os.precision(12);
-    os << "has hi = " << rg.hi << " (expected an integer range below 2^32, the seed range)";
     fail_at(os.str());
   }
   return rg;

@@ -49,11 +49,11 @@ std::filesystem::path existing_ancestor(const std::filesystem::path& p) {
 }
 
 /// A new file or folder may appear under `p`'s nearest existing ancestor.
-void check_creatable(const std::string& path, const std::string& option) {
+void check_creatable(const std::string& path) {
   const auto a = existing_ancestor(path);
   struct stat st {};
   if (::stat(a.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw ConfigError(option + ": " + clip(path) + ": " + clip(a.string()) + " is not a folder (expected a path under a folder)");
+    throw OutputError(clip(path) + ": cannot be written: " + clip(a.string()) + " is not a folder");
   if (::access(a.c_str(), W_OK | X_OK) != 0)
     throw OutputError(clip(path) + ": cannot be written: " + a.string() + ": " + std::strerror(errno));
 }
@@ -105,8 +105,8 @@ void check_output_file(const std::string& path, const std::string& option) {
     throw ConfigError(option + ": " + clip(path) + ": ends in '/' (expected a file name, not a folder)");
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) {
-    if (errno != ENOENT) throw ConfigError(option + ": " + clip(path) + ": " + std::strerror(errno) + " (expected a file name)");
-    check_creatable(path, option);
+    if (errno != ENOENT) throw OutputError(clip(path) + ": cannot be written: " + std::strerror(errno));
+    check_creatable(path);
     return;
   }
   if (S_ISLNK(st.st_mode) && ::stat(path.c_str(), &st) != 0)
@@ -117,20 +117,20 @@ void check_output_file(const std::string& path, const std::string& option) {
     throw ConfigError(option + ": " + clip(path) + ": " + kind_of(st.st_mode) +
                       " (expected a regular file or a new file name: ehstune never replaces a device, FIFO or socket)");
   // An existing file is replaced by a rename in its folder: that folder must be writable.
-  check_creatable(output_target(path), option);
+  check_creatable(output_target(path));
 }
 
 void check_output_dir(const std::string& path, const std::string& option) {
   if (path.empty()) throw ConfigError(option + ": is empty (expected a folder name)");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
-    if (errno != ENOENT) throw ConfigError(option + ": " + clip(path) + ": " + std::strerror(errno) + " (expected a folder)");
+    if (errno != ENOENT) throw OutputError(clip(path) + ": cannot be written: " + std::strerror(errno));
     struct stat lst {};
     if (::lstat(path.c_str(), &lst) == 0)
       throw ConfigError(option + ": " + clip(path) + ": is a symlink to a missing folder (expected a folder or a new name)");
     std::string p = path;
     while (p.size() > 1 && p.back() == '/') p.pop_back();
-    check_creatable(p, option);
+    check_creatable(p);
     return;
   }
   if (!S_ISDIR(st.st_mode))

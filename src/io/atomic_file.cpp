@@ -17,6 +17,17 @@
 
 namespace ehs {
 
+namespace {
+
+/// `p` or its nearest existing ancestor.
+std::filesystem::path existing_dir(std::filesystem::path p) {
+  std::error_code ec;
+  while (!p.empty() && !std::filesystem::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
+  return p.empty() ? std::filesystem::path(".") : p;
+}
+
+}  // namespace
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   if (path.empty() || path.back() == '/') throw OutputError(path + ": cannot be written: is not a file name");
@@ -78,21 +89,19 @@ void write_dir_atomic(const std::string& out_dir, const std::string& option,
     if (!a.has_parent_path() || a.parent_path() == a) break;
   }
   std::error_code ec;
-  fs::create_directories(parent, ec);
-  std::string tmpl = (parent / ("." + out.filename().string() + ".XXXXXX")).string();
+  // Not created here: the writer makes it (with any missing parent) when it starts writing,
+  // after its own checks, so an error or a signal before that leaves nothing at all.
+  const std::string tmpl = (parent / ("." + out.filename().string() + "." + std::to_string(::getpid()) + ".tmp")).string();
+  fs::remove_all(tmpl, ec);  // a leftover of a killed run with the same pid
   auto undo = [&] {
     std::error_code e2;
     fs::remove_all(tmpl, e2);
     for (const auto& d : made) fs::remove(d, e2);  // only if empty
   };
-  if (!::mkdtemp(tmpl.data())) {
-    const int err = errno;
-    undo();
-    throw OutputError(clean + ": cannot be written: " + std::strerror(err));
-  }
-  ::chmod(tmpl.c_str(), 0755);
   try {
     fill(tmpl);
+    if (!fs::is_directory(tmpl)) throw OutputError(clean + ": cannot be written: the writer made no folder");
+    ::chmod(tmpl.c_str(), 0755);
     if (!fs::exists(out)) {
       if (std::rename(tmpl.c_str(), clean.c_str()) != 0)
         throw OutputError(clean + ": cannot be written: " + std::strerror(errno));
@@ -113,7 +122,7 @@ void write_dir_atomic(const std::string& out_dir, const std::string& option,
     // A failure on a (nearly) full file system is an output error, whatever the writer said
     // (gnuplot only says it could not write a PNG): less than 64 KiB left where it wrote.
     struct statvfs vs {};
-    const bool full = ::statvfs(tmpl.c_str(), &vs) == 0 &&
+    const bool full = (::statvfs(tmpl.c_str(), &vs) == 0 || ::statvfs(existing_dir(parent).c_str(), &vs) == 0) &&
                       static_cast<unsigned long long>(vs.f_bavail) * vs.f_frsize < (64ull << 10);
     undo();
     if (full) throw OutputError(clean + ": cannot be written: " + std::strerror(ENOSPC) + " (nothing written)");

@@ -201,6 +201,21 @@ TEST_F(Hostile, StrictJsonInLibrary) {
   EXPECT_EQ(what(R"({"a": [1, {"a": 1}], "b": {"a": 2}})"), "accepted") << "the same key in different objects is fine";
 }
 
+TEST_F(Hostile, JobsFilesAreStrictToo) {
+  const std::string cfg = kGood.string();
+  const fs::path j = tmp.path() / "j.json";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"{\"configs\": [\"" + cfg + "\"], \"methods\": [\"cobyla\"], \"seeds\": [-1]}", "j.json: /seeds/0: is -1 (expected a non-negative integer)"},
+      {"{\"configs\": [\"" + cfg + "\"], \"methods\": [\"cobyla\"], \"max_evals\": null}", "j.json: /max_evals: is null (expected a non-negative integer)"},
+      {"{\"configs\": [\"" + cfg + "\"], \"methods\": [\"cobyla\"], \"methods\": [\"bobyqa\"]}", "j.json: /methods: duplicate key"},
+      {"{\"configs\": [\"" + fifo.string() + "\"], \"methods\": [\"cobyla\"]}", "fifo is not a file (expected a config file)"},
+  };
+  for (const auto& [text, fragment] : cases) {
+    spit(j, text);
+    expect_refused({"batch", j.string(), "--out-dir", "bd"}, fragment);
+  }
+}
+
 // --- outputs ---
 
 TEST_F(Hostile, OutputsNeverReplaceSpecialFilesAndAreCheckedBeforeAnyWork) {

@@ -71,7 +71,7 @@ nlohmann::json stop_json(const StopCriteria& s) {
 }
 
 int positive_int(JsonReader& r, const std::string& key, int def) {
-  if (!r.has_value(key)) {
+  if (!r.has(key)) {  // null is an error (unsigned_integer says so), not the default
     r.accept(key);
     return def;
   }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "ehs/io/atomic_file.hpp"
+#include "ehs/io/input_file.hpp"
 #include "ehs/tune/tuner.hpp"
 
 namespace ehs {
@@ -107,7 +108,7 @@ SweepPlan plan_sweep(const std::string& file, const SweepOptions& o) {
   if (!o.ranges.empty()) {
     p.ranges_source = "--range";
     for (const std::string& arg : o.ranges) {
-      const std::string where = "--range " + arg;
+      const std::string where = "--range " + clip(arg);
       const auto eq = arg.find('=');
       if (eq == std::string::npos || eq == 0)
         throw ConfigError(where + ": is not KEY=RANGE (expected e.g. --range plant.kv=±5% or --range plant.Ps=[6.2e6,7.8e6])");

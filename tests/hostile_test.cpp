@@ -314,6 +314,7 @@ TEST_F(Hostile, OptionValuesAreCheckedWithOneLine) {
       {{"pareto", good, "-m", "cobyla", "--weights", "2", "--w-max", "inf"}, "--w-max: is inf (expected a finite number > 0)"},
       {{"tune", good, "--threads", std::string(5000, '9')}, "--threads: is 9999999999"},
       {{"tune", good, "--bogus"}, "The following argument was not expected: --bogus"},
+      {{"sweep", good, "--range", "plant.kv=" + std::string(60000, '[') + std::string(60000, ']')}, ": is not [lo, hi] (expected two numbers"},
       {{"sweep", good, "--range", "plant.kv=" + std::string(300, 'x')}, "... (309 bytes): is \"" + std::string(80, 'x') + "... (300 bytes)\""},
       {{"export", good}, "--format is required"},
       {{"sweep", good, "--range", "plant.kv=\u00b10x5%"}, "--range plant.kv=\u00b10x5%: is \"\u00b10x5%\" (expected [lo, hi] or \"\u00b1P%\")"},

@@ -116,7 +116,7 @@ SweepPlan plan_sweep(const std::string& file, const SweepOptions& o) {
       nlohmann::json range = text;
       if (!text.empty() && text.front() == '[') {
         try {
-          range = nlohmann::json::parse(text);
+          range = parse_json_text(text, where);  // strict: depth-limited (a 60 000-deep array crashed a copy)
         } catch (const std::exception&) {
           throw ConfigError(where + ": is not [lo, hi] (expected two numbers, e.g. [6.2e6,7.8e6])");
         }

@@ -26,7 +26,14 @@ namespace {
 void check_message(const ehs::ConfigError& e) {
   const std::string w = e.what();
   if (w.find('\n') != std::string::npos || w.find('\r') != std::string::npos) finding("multi-line message", w);
-  if (w.rfind("fuzz.json: ", 0) != 0) finding("message does not start with the file name", w);
+  // "fuzz.json: /path: ..." or, where a line is known, "fuzz.json:LINE: /path: ...".
+  std::size_t at = std::string("fuzz.json").size();
+  if (w.rfind("fuzz.json", 0) == 0 && at < w.size() && w[at] == ':') {
+    std::size_t d = at + 1;
+    while (d < w.size() && w[d] >= '0' && w[d] <= '9') ++d;
+    if (d > at + 1 && d < w.size() && w[d] == ':') at = d;
+  }
+  if (w.rfind("fuzz.json", 0) != 0 || w.compare(at, 2, ": ") != 0) finding("message does not start with the file name", w);
 }
 
 void exercise(const ehs::Config& c) {

@@ -414,9 +414,8 @@ TEST_F(Hostile, ReportOnAFullDiskIsExit3AndLeavesNothing) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("rep: cannot be written: No space left on device"), std::string::npos) << r.err;
   EXPECT_EQ(listing(small.dir), std::vector<std::string>{}) << "a partial report was left behind";
-  // The trace too: exit 3, nothing left.
-  auto j = read_json(kSource / "configs" / "paper" / "fl.json");
-  const Cli t = run({"simulate", kGood.string(), "--trace", (small.dir / "t.csv").string()});
+  // The trace too: exit 3, nothing left (not even the folders made for it).
+  const Cli t = run({"simulate", kGood.string(), "--trace", (small.dir / "a" / "b" / "t.csv").string()});
   EXPECT_EQ(t.exit_code, 3) << t.err;
   EXPECT_NE(t.err.find("No space left on device"), std::string::npos) << t.err;
   EXPECT_EQ(listing(small.dir), std::vector<std::string>{});

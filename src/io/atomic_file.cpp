@@ -36,8 +36,23 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string real = output_target(path);
   const fs::path target(real);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  // The folders made here are removed again when the write fails (a full disk leaves nothing).
+  std::vector<fs::path> made;
   std::error_code ec;
+  for (fs::path a = dir; !a.empty() && !fs::exists(a, ec); a = a.parent_path()) {
+    made.push_back(a);
+    if (!a.has_parent_path() || a.parent_path() == a) break;
+  }
   fs::create_directories(dir, ec);
+  struct Undo {
+    const std::vector<fs::path>& made;
+    bool armed = true;
+    ~Undo() {
+      std::error_code e;
+      if (armed)
+        for (const auto& d : made) fs::remove(d, e);  // only if empty
+    }
+  } undo{made};
   std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) throw OutputError(path + ": cannot be written: " + std::strerror(errno));
@@ -72,6 +87,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     ::unlink(tmpl.c_str());
     throw OutputError(path + ": cannot be written: " + std::strerror(err));
   }
+  undo.armed = false;
 }
 
 void write_dir_atomic(const std::string& out_dir, const std::string& option,

@@ -81,7 +81,7 @@ class Hostile : public ::testing::Test {
     a.sun_family = AF_UNIX;
     std::snprintf(a.sun_path, sizeof a.sun_path, "%s", sock.c_str());
     ASSERT_EQ(::bind(sock_fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0) << sock << ": " << std::strerror(errno);
-    {  // 300 MiB, sparse: over the 256 MiB limit without using the disk
+    {  // 300 MiB, sparse: over the 64 MiB limit without using the disk
       spit(huge, "{}");
       fs::resize_file(huge, std::uintmax_t{300} << 20);
     }
@@ -143,7 +143,7 @@ TEST_F(Hostile, EveryCommandRefusesSpecialInputsAtOnce) {
       {"/dev/zero", "/dev/zero: cannot be read: is a character device", "/dev/zero: cannot be read: is a character device"},
       {"/proc/self/mem", "/proc/self/mem: cannot be read: Input/output error", "/proc/self/mem: cannot be read: Input/output error"},
       {sock.string(), ": cannot be read: No such device or address", ": cannot be read: No such device or address"},
-      {huge.string(), "cannot be read: is 314572800 bytes, over the limit of 256 MiB", "over the limit of 16 MiB"},
+      {huge.string(), "cannot be read: is 314572800 bytes, over the limit of 64 MiB", "over the limit of 16 MiB"},
       {deep.string(), "/scenarios/_comment" , "is JSON"},
   };
   if (no_chardev.empty()) ins.push_back({chardev.string(), ": cannot be read: is a character device", ": cannot be read: is a character device"});

@@ -13,7 +13,7 @@
 namespace ehs {
 
 /// Largest JSON input (config, tuned result, jobs file, sweep document), bytes.
-inline constexpr std::size_t kMaxJsonBytes = std::size_t{256} << 20;
+inline constexpr std::size_t kMaxJsonBytes = std::size_t{64} << 20;
 /// Largest Dakota parameters file, bytes.
 inline constexpr std::size_t kMaxParamsBytes = std::size_t{16} << 20;
 /// Deepest nesting of arrays and objects in a JSON input.

@@ -361,7 +361,11 @@ TEST_F(Hostile, TraceLengthIsBoundedBeforeTheRun) {
   spit(cfg, j.dump());
   double s = 0;
   expect_refused({"simulate", cfg.string(), "--trace", "t.csv"},
-                 "long.json: /simulation/horizon_s: is 100000 s, so --trace would write 50000001 rows, over the limit of 1000000");
+                 "long.json: /simulation/horizon_s: is 100000 s, so --trace would write 50000001 rows, over the limit of 1000000", 2);
+  expect_refused({"report", cfg.string(), "--out", "rep"},
+                 "long.json: /simulation/horizon_s: is 100000 s, so the report's traces would hold 50000001 rows, over the limit of 1000000");
+  expect_refused({"tune", cfg.string(), "--out", "o.json", "--report", "rep"},
+                 "long.json: /simulation/horizon_s: is 100000 s, so the --report traces would hold 50000001 rows");
   (void)s;
 }
 

@@ -216,6 +216,25 @@ std::string default_out(const std::string& config, const std::string& method) {
 /// when the file is written), so an error found later leaves no empty folder behind.
 void probe_writable(const std::string& path, const std::string& option = "--out") { ehs::check_output_file(path, option); }
 
+/// The report plots a trace of every config: one over ehs::kMaxTraceRows is a config error
+/// at its horizon, said before any work (files that are not configs are left to the report).
+void check_trace_length(const std::string& file, const std::string& what) {
+  nlohmann::json doc;
+  Config c;
+  try {
+    doc = ehs::read_json_file(file);
+    c = ehs::parse_config(doc, file);
+  } catch (const ehs::ConfigError&) {
+    return;
+  }
+  const std::size_t rows = c.spec.last_sample() + 1;
+  const bool is_result = doc.is_object() && doc.contains("config") && doc.contains("tool");
+  if (rows > ehs::kMaxTraceRows)
+    throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/simulation/horizon_s: is " + fmt_g(c.spec.sim.horizon_s, 12) +
+                           " s, so " + what + " would hold " + std::to_string(rows) + " rows, over the limit of " +
+                           std::to_string(ehs::kMaxTraceRows) + " (expected a shorter horizon_s)");
+}
+
 int cmd_tune(const TuneArgs& a) {
   if (a.config.empty()) throw ehs::ConfigError("no config given (expected `ehstune [tune] --method M CONFIG.json`)");
   const Config c = ehs::load_config(a.config);
@@ -230,7 +249,10 @@ int cmd_tune(const TuneArgs& a) {
   if (a.out.empty() && !a.force && std::filesystem::exists(out))
     throw ehs::OutputError(out + ": exists (expected --force to overwrite it, or --out FILE)");
   probe_writable(out);
-  if (!a.report.empty()) ehs::check_output_dir(a.report, "--report");
+  if (!a.report.empty()) {
+    ehs::check_output_dir(a.report, "--report");
+    check_trace_length(a.config, "the --report traces");
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -774,6 +796,7 @@ int cmd_summary(const std::vector<std::string>& files) {
 }
 
 int cmd_report(const std::vector<std::string>& files, const std::string& out) {
+  for (const auto& f : files) check_trace_length(f, "the report's traces");
   ehs::write_dir_atomic(out, "--out", [&](const std::string& dir) { ehs::write_report(files, dir); });
   std::fprintf(stderr, "report: %s/report.md, %s/report.html\n", out.c_str(), out.c_str());
   return 0;

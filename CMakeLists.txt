@@ -29,6 +29,7 @@ find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
+include(GNUInstallDirs)
 
 # --- core library: plant, controllers, compensator, simulator, config, evaluator ---
 add_library(ehs
@@ -44,10 +45,15 @@ add_library(ehs
   src/tune/parameterization.cpp
 )
 add_library(ehs::ehs ALIAS ehs)
-target_include_directories(ehs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ehs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(ehs PUBLIC cxx_std_20)
 target_link_libraries(ehs PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_compile_definitions(ehs PUBLIC EHS_VERSION="${PROJECT_VERSION}")
+# The compensator and the closed loop are header templates compiled in the user's project too:
+# an installed ehs::ehs passes on the strict floating-point flags, so a controller built against
+# it evaluates them bit for bit as ehstune does (the build tree sets them for every target above).
+target_compile_options(ehs INTERFACE $<INSTALL_INTERFACE:-ffp-contract=off;-fno-fast-math>)
 
 add_subdirectory(optimizers)
 
@@ -90,6 +96,34 @@ if(EHS_WITH_MPI)
   target_link_libraries(ehstune PRIVATE MPI::MPI_CXX)
   target_compile_definitions(ehstune PRIVATE EHS_WITH_MPI=1)
 endif()
+
+# --- install: ehstune, the public headers, the libraries and the CMake package `ehstune` ---
+# A controller project: find_package(ehstune CONFIG REQUIRED) and link ehs::ehs (compensator,
+# closed loop, config loader) or ehs::tune, ehs::batch, ehs::sweep, ehs::report, ehs::dakota.
+set_target_properties(ehs_optimizers PROPERTIES EXPORT_NAME optimizers)
+set_target_properties(ehs_tune PROPERTIES EXPORT_NAME tune)
+set_target_properties(ehs_batch PROPERTIES EXPORT_NAME batch)
+set_target_properties(ehs_sweep PROPERTIES EXPORT_NAME sweep)
+set_target_properties(ehs_report PROPERTIES EXPORT_NAME report)
+set_target_properties(ehs_dakota PROPERTIES EXPORT_NAME dakota)
+install(TARGETS ehs ehs_optimizers ehs_tune ehs_batch ehs_sweep ehs_report ehs_dakota
+        EXPORT ehstuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ehstune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ehs optimizers/include/ehs DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+set(EHS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ehstune)
+install(EXPORT ehstuneTargets NAMESPACE ehs:: DESTINATION ${EHS_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/ehstuneConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ehstuneConfig.cmake
+                              INSTALL_DESTINATION ${EHS_CMAKE_DIR})
+# 0.x: a minor version may break the API, so only the same major.minor is compatible.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ehstuneConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ehstuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ehstuneConfigVersion.cmake
+        DESTINATION ${EHS_CMAKE_DIR})
 
 if(EHS_BUILD_TESTS)
   enable_testing()

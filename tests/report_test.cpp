@@ -158,7 +158,8 @@ bool valid_png(const std::string& b, int* w = nullptr, int* h = nullptr) {
 }
 
 /// One report for the suite: a quick tuned result (cobyla, 10 evaluations) on the SM preset, and
-/// the plain FL and SM (sign) configs.
+/// the plain FL and SM (sign) configs; with SVG plots and the gnuplot sources kept (`--svg
+/// --gnuplot`), so the tests can read the plotted data. ReportDefault checks the default folder.
 class Report : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -173,7 +174,9 @@ class Report : public ::testing::Test {
     tuned_file_ = new std::string((*dir_ / "sm_sat_equal.cobyla.json").string());
     std::ofstream(*tuned_file_) << doc.dump(2);
     files_ = new std::vector<std::string>{*tuned_file_, paper("fl.json"), paper("sm_sign.json")};
-    ehs::write_report(*files_, (*dir_ / "report").string());
+    ehs::ReportOptions all;
+    all.svg = all.gnuplot = true;
+    ehs::write_report(*files_, (*dir_ / "report").string(), all);
   }
   static void TearDownTestSuite() {
     std::error_code ec;
@@ -235,14 +238,15 @@ TEST_F(Report, EveryReferencedImageExistsAndIsValid) {
       ++svg;
     }
   }
-  // 3 inputs x (tracking, error, control, phase) + 1 membership + convergence + sign vs sat.
-  EXPECT_EQ(png, 15);
+  // 3 inputs x (tracking, error, control, phase) + 1 membership + convergence + sign vs sat + the
+  // MSE-chattering headline.
+  EXPECT_EQ(png, 16);
   EXPECT_EQ(svg, png);
   // Stable names.
   for (const char* f : {"tracking_sm_sat_equal.cobyla.png", "error_sm_sat_equal.cobyla.svg",
                         "control_sm_sat_equal.cobyla.png", "phase_sm_sat_equal.cobyla.png",
                         "membership_sm_sat_equal.cobyla.png", "tracking_fl.png", "convergence.png",
-                        "switching_sign_vs_sat.png", "report.gp"})
+                        "switching_sign_vs_sat.png", "mse_chattering.png", "report.gp"})
     EXPECT_TRUE(fs::exists(out() / f)) << f;
 }
 
@@ -405,4 +409,325 @@ TEST(ReportDocument, Base64AndMarkdownTables) {
   EXPECT_NE(d.markdown().find("| 1 | x `y` |"), std::string::npos);
 }
 
+// ---------------------------------------------------------------- what a reviewer needs
+
+/// The rows of the table after the paragraph "What was optimised" of the section `heading`, as
+/// setting -> value.
+std::map<std::string, std::string> optimised(const std::string& md, const std::string& heading) {
+  const std::size_t at = md.find(heading);
+  if (at == std::string::npos) return {};
+  std::map<std::string, std::string> m;
+  for (const auto& r : table_after(md.substr(at), "What was optimised"))
+    if (r.size() == 2) m[r[0]] = r[1];
+  return m;
+}
+
+TEST_F(Report, EachTunedResultStatesWhatWasOptimised) {
+  const std::string md = slurp(out() / "report.md");
+  const json doc = ehs::load_result(*tuned_file_);
+  const auto m = optimised(md, "## sm_sat_equal.cobyla: ");
+  ASSERT_FALSE(m.empty()) << "no 'What was optimised' table in the tuned result's section";
+  EXPECT_EQ(m.at("setting"), "value");
+  EXPECT_EQ(m.at("objective (minimised)"), "MSE (m²) alone (weights w_chattering = w_effort = 0)");
+  EXPECT_EQ(m.at("scenarios"), "the nominal plant only");
+  EXPECT_EQ(m.at("rule base"), "paired, t-norm product, 7 sets of e × 7 sets of e', 7 rule outputs");
+  EXPECT_TRUE(m.at("free values").starts_with("9 (centres of e, centres of e', rule outputs D)")) << m.at("free values");
+  EXPECT_TRUE(m.at("symmetry").starts_with("odd: ")) << m.at("symmetry");
+  EXPECT_TRUE(m.at("constraints").starts_with("none beyond the bounds")) << m.at("constraints");
+  EXPECT_EQ(m.at("method"), "cobyla, seed 0, 1 start(s); at most 10 evaluations per start, xtol_rel 1e-06, ftol_rel 1e-09");
+  // Bounds: 4 × the start's outermost values (the config leaves them at 0), as the tuner has them.
+  const double ce = ehs::paper::sm_equal_e().back(), cde = ehs::paper::sm_equal_de().back();
+  double dmax = 0;
+  for (double d : ehs::paper::sm_outputs()) dmax = std::max(dmax, std::fabs(d));
+  const std::string b = m.at("bounds");
+  auto g4 = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  EXPECT_NE(b.find("outermost centre of e within ±" + g4(4 * ce) + " m (4 × the start's " + g4(ce) + ")"), std::string::npos) << b;
+  EXPECT_NE(b.find("outermost centre of e' within ±" + g4(4 * cde) + " m/s"), std::string::npos) << b;
+  EXPECT_NE(b.find("every output D within ±" + g4(4 * dmax) + " m/s³"), std::string::npos) << b;
+  EXPECT_NE(b.find("at least 0.002 × the bound apart"), std::string::npos) << b;
+  // The free values with their bounds, start and tuned value, as the result holds them.
+  const std::size_t at = md.find("## sm_sat_equal.cobyla: ");
+  const auto rows = table_after(md.substr(at), "| free value |");
+  ASSERT_EQ(rows.size(), doc["parameters"].size() + 1);
+  for (std::size_t i = 0; i < doc["parameters"].size(); ++i) {
+    const json& p = doc["parameters"][i];
+    const auto& r = rows[i + 1];
+    ASSERT_EQ(r.size(), 5u);
+    EXPECT_EQ(r[0], "`" + p["name"].get<std::string>() + "`");
+    EXPECT_TRUE(equals_printed(r[1], p["lower"].get<double>())) << r[0];
+    EXPECT_TRUE(equals_printed(r[2], p["upper"].get<double>())) << r[0];
+    EXPECT_TRUE(equals_printed(r[3], p["start"].get<double>())) << r[0];
+    EXPECT_TRUE(equals_printed(r[4], p["tuned"].get<double>())) << r[0];
+  }
+  // The sensitivity of this result in numbers.
+  const json& se = doc["sensitivity"];
+  char want[160];
+  std::snprintf(want, sizeof want, "MSE %.5g to %.5g m² under kv × (1 ± 1e-9)", se["mse_min"].get<double>(),
+                se["mse_max"].get<double>());
+  EXPECT_TRUE(m.at("kv sensitivity").starts_with(want)) << m.at("kv sensitivity") << " vs " << want;
+}
+
+TEST(ReportOptimised, WeightsScenariosAndConstraintsAreStated) {
+  // A result tuned with chattering and effort weights, order constraints and scenarios says so.
+  const fs::path dir = fs::temp_directory_path() / ("ehs_report_opt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  json cj = ehs::read_json_file(paper("fl_equal.json"));
+  cj["tuning"]["w_chattering"] = 1e-7;
+  cj["tuning"]["w_effort"] = 2e-6;
+  cj["tuning"]["order_constraints"] = true;
+  cj["tuning"]["symmetry"] = "free";
+  cj["tuning"]["free"] = json::array({"outputs"});
+  cj["tuning"]["bounds"]["max_output"] = 50;
+  cj["scenarios"] = {{"train", {{"list", json::array({{{"name", "low Ps"}, {"plant", {{"Ps", 6.2e6}}}}})}}},
+                     {"include_nominal", true}, {"aggregate", "max"}};
+  const ehs::Config c = ehs::parse_config(cj, "weights.json");
+  ehs::TuneOptions o;
+  o.method = "cobyla";
+  o.threads = 2;
+  o.stop.max_evals = 3;
+  const std::string f = (dir / "weights.cobyla.json").string();
+  std::ofstream(f) << ehs::tune(c, o).dump(2);
+  ehs::write_report({f}, (dir / "r").string());
+  const std::string md = slurp(dir / "r" / "report.md");
+  const auto m = optimised(md, "## weights.cobyla: ");
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m.at("objective (minimised)"), "MSE (m²) + 1e-07 m²/(V/s) × chattering (V/s) + 2e-06 m²/V² × effort (V²)");
+  EXPECT_EQ(m.at("scenarios"), "2 training scenario(s), objective aggregated by max");
+  EXPECT_TRUE(m.at("free values").starts_with("7 (rule outputs D)")) << m.at("free values");
+  EXPECT_TRUE(m.at("symmetry").starts_with("free: ")) << m.at("symmetry");
+  EXPECT_EQ(m.at("bounds"), "every output D within ±50 V (set)");
+  EXPECT_TRUE(m.at("constraints").starts_with("the sum of the increments")) << m.at("constraints");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+TEST_F(Report, SensitivityIsExplainedNextToItsColumn) {
+  const std::string md = slurp(out() / "report.md");
+  const std::size_t h = md.find("## Tuned results");
+  ASSERT_NE(h, std::string::npos);
+  const std::size_t t = md.find("| result |", h);
+  ASSERT_NE(t, std::string::npos);
+  const std::string between = md.substr(h, t - h);  // the paragraph between the heading and the table
+  EXPECT_NE(between.find("kv sensitivity (spread): the tuned compensator re-simulated with the valve gain kv changed "
+                         "by 8 relative amounts between -1e-9 and +1e-9"),
+            std::string::npos)
+      << between;
+  EXPECT_NE(between.find("spread = (largest - smallest of those 8 MSEs) / the MSE at the nominal kv"), std::string::npos);
+  const auto rows = table_after(md, "## Tuned results");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].back(), "kv sensitivity (spread)");
+}
+
+/// Blocks of a plot data file: the rows of each gnuplot index, as (x, y) pairs.
+std::vector<std::vector<std::pair<double, double>>> dat_blocks(const std::string& text, std::vector<std::string>* titles = nullptr) {
+  std::vector<std::vector<std::pair<double, double>>> blocks;
+  std::istringstream in(text);
+  std::string line;
+  int blank = 2;
+  while (std::getline(in, line)) {
+    if (line.empty()) {
+      ++blank;
+      continue;
+    }
+    if (blank >= 2) blocks.emplace_back();
+    blank = 0;
+    if (line[0] == '#') {
+      if (titles) titles->push_back(line.substr(2));
+      continue;
+    }
+    double x = 0, y = 0;
+    if (std::sscanf(line.c_str(), "%lf %lf", &x, &y) == 2) blocks.back().push_back({x, y});
+  }
+  return blocks;
+}
+
+TEST_F(Report, HeadlineFigureHasEveryCompensatorInTheMseChatteringPlane) {
+  std::vector<std::string> titles;
+  const auto blocks = dat_blocks(slurp(out() / "mse_chattering.dat"), &titles);
+  ASSERT_EQ(blocks.size(), titles.size());
+  std::map<std::string, std::vector<std::pair<double, double>>> by;
+  for (std::size_t i = 0; i < blocks.size(); ++i) by[titles[i]] = blocks[i];
+  const json doc = ehs::load_result(*tuned_file_);
+  auto has = [&](const std::string& series, double mse, double chat) {
+    if (!by.count(series)) return ::testing::AssertionFailure() << "no series " << series;
+    for (const auto& [x, y] : by[series])
+      if (std::fabs(x - mse) <= 1e-6 * mse && std::fabs(y - chat) <= 1e-6 * chat) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << series << " has no point (" << mse << ", " << chat << ")";
+  };
+  auto m = [&](const char* k, const char* what) { return doc[k]["metrics"][what].get<double>(); };
+  EXPECT_TRUE(has("tuned, SM (sat)", m("tuned", "mse"), m("tuned", "chattering")));
+  EXPECT_TRUE(has("equal sets (study), SM (sat)", m("start", "mse"), m("start", "chattering")));
+  EXPECT_TRUE(has("heuristic sets (study), SM (sat)", m("reference", "mse"), m("reference", "chattering")));
+  EXPECT_TRUE(has("uncompensated, SM (sat)", m("uncompensated", "mse"), m("uncompensated", "chattering")));
+  const ehs::Metrics fl = ehs::run_config(ehs::load_config(paper("fl.json")));
+  const ehs::Metrics sign = ehs::run_config(ehs::load_config(paper("sm_sign.json")));
+  EXPECT_TRUE(has("uncompensated, FL", fl.mse, fl.chattering));
+  EXPECT_TRUE(has("uncompensated, SM (sign)", sign.mse, sign.chattering));
+  // One tuned result: no front to draw; the figure comes right after the inputs table.
+  for (const auto& t : titles) EXPECT_EQ(t.find("front"), std::string::npos) << t;
+  const std::string md = slurp(out() / "report.md");
+  EXPECT_LT(md.find("## MSE against chattering"), md.find("## Table 1"));
+  EXPECT_NE(md.find("](mse_chattering.png)"), std::string::npos);
+}
+
+TEST(ReportFront, NonDominatedTunedResultsAreJoined) {
+  // Three tuned SM results: the 10-evaluation one, the committed COBYLA and DIRECT-L ones; the
+  // front joins the points no other tuned result beats in both MSE and chattering.
+  const fs::path dir = fs::temp_directory_path() / ("ehs_report_front_" + std::to_string(::getpid()));
+  const std::string res = std::string(EHS_SOURCE_DIR) + "/results/paper/";
+  const std::vector<std::string> files{res + "sm_sat_equal.cobyla.json", res + "sm_sat_equal.direct-l.json",
+                                       res + "sm_sat_equal.ceres-lm.json"};
+  ehs::ReportOptions o;
+  o.gnuplot = true;
+  ehs::write_report(files, (dir / "r").string(), o);
+  std::vector<std::string> titles;
+  const auto blocks = dat_blocks(slurp(dir / "r" / "mse_chattering.dat"), &titles);
+  std::vector<std::pair<double, double>> pts, front;
+  for (const auto& f : files) {
+    const json d = ehs::load_result(f);
+    pts.push_back({d["tuned"]["metrics"]["mse"].get<double>(), d["tuned"]["metrics"]["chattering"].get<double>()});
+  }
+  for (const auto& a : pts) {
+    bool dominated = false;
+    for (const auto& b : pts) dominated |= b.first <= a.first && b.second <= a.second && b != a;
+    if (!dominated) front.push_back(a);
+  }
+  std::sort(front.begin(), front.end());
+  ASSERT_GE(front.size(), 2u);  // direct-l: lowest MSE, ceres-lm: lowest chattering
+  bool found = false;
+  for (std::size_t i = 0; i < titles.size(); ++i)
+    if (titles[i] == "front of the tuned SM (sat) results") {
+      found = true;
+      ASSERT_EQ(blocks[i].size(), front.size());
+      for (std::size_t k = 0; k < front.size(); ++k) {
+        EXPECT_NEAR(blocks[i][k].first, front[k].first, 1e-6 * front[k].first);
+        EXPECT_NEAR(blocks[i][k].second, front[k].second, 1e-6 * front[k].second);
+      }
+    }
+  EXPECT_TRUE(found);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+TEST_F(Report, MembershipPlotsShowTheInnerSetsLabelled) {
+  const std::string gp = slurp(out() / "report.gp");
+  const std::size_t a = gp.find("set output \"membership_sm_sat_equal.cobyla.png\"");
+  ASSERT_NE(a, std::string::npos);
+  const std::string mf = gp.substr(a, gp.find("unset output", a) - a);
+  // The equal sets are evenly spaced: linear axes. The study's heuristic e sets have gaps from
+  // 0.25 to 2.5 mm: an asinh axis whose scale is the smallest gap.
+  EXPECT_NE(mf.find("set title \"start (equal sets): e\"\n"), std::string::npos);
+  EXPECT_NE(mf.find("set title \"heuristic (reference): e (asinh axis)\"\n"), std::string::npos);
+  EXPECT_NE(mf.find("set nonlinear x via asinh(x/0.25) inverse 0.25*sinh(x)"), std::string::npos);
+  // Every set is named at its peak, E1..E7 and dE1..dE7, for each of the 3 sets.
+  const auto e = ehs::paper::sm_equal_e();
+  for (int j = 1; j <= 7; ++j) {
+    char lab[96];
+    std::snprintf(lab, sizeof lab, "set label %d \"E%d\" at %.17g,1.08", j, j, 1e3 * e[j - 1]);
+    EXPECT_NE(mf.find(lab), std::string::npos) << lab;
+    std::size_t n = 0;
+    for (std::size_t p = mf.find("\"dE" + std::to_string(j) + "\""); p != std::string::npos; p = mf.find("\"dE" + std::to_string(j) + "\"", p + 1)) ++n;
+    EXPECT_EQ(n, 3u) << "dE" << j;
+  }
+  // On the asinh axis each inner triangle is drawn with enough points to look straight where it is.
+  std::vector<std::string> titles;
+  const auto blocks = dat_blocks(slurp(out() / "membership_sm_sat_equal.cobyla.dat"), &titles);
+  ASSERT_EQ(blocks.size(), 3u * 2u * 7u);
+  EXPECT_EQ(blocks[0].size(), 9u);                 // start, e: linear, its 9 vertices
+  EXPECT_EQ(blocks[2 * 7].size(), 8u * 24u + 1u);  // heuristic, e: asinh, 24 points per segment
+}
+
+TEST_F(Report, PhasePlaneBoxIsInsideTheAxes) {
+  const std::string gp = slurp(out() / "report.gp");
+  int boxes = 0;
+  for (std::size_t p = gp.find("set object 1 rect from "); p != std::string::npos; p = gp.find("set object 1 rect from ", p + 1)) {
+    // The ranges set just before the box.
+    const std::size_t xr = gp.rfind("set xrange [", p), yr = gp.rfind("set yrange [", p);
+    double x0, x1, y0, y1, bx0, by0, bx1, by1;
+    ASSERT_EQ(std::sscanf(gp.c_str() + xr, "set xrange [%lf:%lf]", &x0, &x1), 2);
+    ASSERT_EQ(std::sscanf(gp.c_str() + yr, "set yrange [%lf:%lf]", &y0, &y1), 2);
+    ASSERT_EQ(std::sscanf(gp.c_str() + p, "set object 1 rect from %lf,%lf to %lf,%lf", &bx0, &by0, &bx1, &by1), 4);
+    EXPECT_LT(x0, bx0);
+    EXPECT_GT(x1, bx1);
+    EXPECT_LT(y0, by0);
+    EXPECT_GT(y1, by1);
+    ++boxes;
+  }
+  EXPECT_EQ(boxes, 2 * 2);  // start and tuned of the tuned result, in the PNG and the SVG
+}
+
+TEST_F(Report, PlotDataAreDecimatedToWhatAFigureResolves) {
+  const std::size_t samples = 31416;  // one period at 500 Hz
+  for (const auto& e : fs::directory_iterator(out())) {
+    const std::string n = e.path().filename().string();
+    if (!n.ends_with(".dat")) continue;
+    const auto blocks = dat_blocks(slurp(e.path()));
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      if (n.starts_with("tracking_") || n.starts_with("error_")) {
+        EXPECT_LE(blocks[b].size(), 1600u) << n << " block " << b;  // min + max of 800 buckets
+      }
+      if (n.starts_with("phase_")) {
+        EXPECT_LT(blocks[b].size(), samples / 2) << n << " block " << b;
+        EXPECT_GT(blocks[b].size(), 100u) << n << " block " << b;
+      }
+    }
+    if (n.starts_with("control_") || n.starts_with("switching_")) {
+      ASSERT_EQ(blocks.size() % 2, 0u) << n;
+      for (std::size_t b = 0; b < blocks.size() / 2; ++b) EXPECT_LE(blocks[b].size(), 1600u) << n << " block " << b;
+    }
+  }
+  // Tracking keeps every extreme of the run: the largest |x| of the tuned run is drawn exactly.
+  std::vector<ehs::TraceRow> tr;
+  ehs::run_config(ehs::load_config(*tuned_file_), tr);
+  double xmax = 0;
+  for (const auto& r : tr) xmax = std::max(xmax, r.x);
+  const auto blocks = dat_blocks(slurp(out() / "tracking_sm_sat_equal.cobyla.dat"));
+  double drawn = 0;
+  for (const auto& [t, x] : blocks[2]) drawn = std::max(drawn, x);  // uncompensated, start, tuned
+  EXPECT_NEAR(drawn, xmax, 1e-6 * xmax);
+}
+
+TEST_F(Report, WideTablesScrollInsideThePage) {
+  const std::string html = slurp(out() / "report.html");
+  EXPECT_NE(html.find(".table-wrap{max-width:100%;overflow-x:auto"), std::string::npos);
+  std::size_t tables = 0;
+  for (std::size_t p = html.find("<table>"); p != std::string::npos; p = html.find("<table>", p + 1)) {
+    ++tables;
+    EXPECT_EQ(html.rfind("<div class=\"table-wrap\">\n", p), p - std::string("<div class=\"table-wrap\">\n").size());
+  }
+  EXPECT_GE(tables, 5u);
+}
+
+/// The default folder (no --svg, no --gnuplot): report.md, report.html and the PNGs only.
+TEST(ReportDefault, FolderHoldsPngsOnlyAndStaysUnderOneMegabytePerInput) {
+  const fs::path dir = fs::temp_directory_path() / ("ehs_report_default_" + std::to_string(::getpid()));
+  const std::string res = std::string(EHS_SOURCE_DIR) + "/results/paper/";
+  const std::vector<std::string> files{res + "fl_equal.cobyla.json", res + "sm_sat_equal.cobyla.json",
+                                       paper("sm_sign.json"), paper("sm_sat.json")};
+  // A stale source of an earlier --gnuplot run is removed too.
+  fs::create_directories(dir / "r");
+  std::ofstream(dir / "r" / "tracking_sm_sign.dat") << "1 2\n";
+  ehs::write_report(files, (dir / "r").string());
+  std::uintmax_t total = 0;
+  int png = 0;
+  for (const auto& e : fs::directory_iterator(dir / "r")) {
+    const std::string n = e.path().filename().string();
+    total += e.file_size();
+    EXPECT_TRUE(n == "report.md" || n == "report.html" || n.ends_with(".png")) << n;
+    png += n.ends_with(".png");
+  }
+  EXPECT_EQ(png, 4 * 4 + 2 + 3);  // 4 inputs x 4 plots, 2 MF plots, headline, convergence, sign vs sat
+  EXPECT_LE(total, files.size() * 1000000u) << total << " bytes";
+  const std::string md = slurp(dir / "r" / "report.md");
+  EXPECT_EQ(md.find(".svg"), std::string::npos);
+  EXPECT_NE(md.find("`ehstune report --svg` adds SVG plots"), std::string::npos);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
 }  // namespace
+

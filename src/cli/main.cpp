@@ -729,8 +729,8 @@ int cmd_summary(const std::vector<std::string>& files) {
   return 0;
 }
 
-int cmd_report(const std::vector<std::string>& files, const std::string& out) {
-  ehs::write_report(files, out);
+int cmd_report(const std::vector<std::string>& files, const std::string& out, const ehs::ReportOptions& o) {
+  ehs::write_report(files, out, o);
   std::fprintf(stderr, "report: %s/report.md, %s/report.html\n", out.c_str(), out.c_str());
   return 0;
 }
@@ -826,9 +826,12 @@ int run(int argc, char** argv) {
   summary->add_option("results", summary_files, "Tuned-result JSON files")->required();
   std::vector<std::string> report_files;
   std::string report_out = "report";
-  auto* report = app.add_subcommand("report", "Write a report folder (Markdown, HTML, gnuplot PNG/SVG plots) of results and configs");
+  auto* report = app.add_subcommand("report", "Write a report folder (Markdown, HTML, gnuplot PNG plots; SVG on request) of results and configs");
   report->add_option("results", report_files, "Tuned-result or config JSON files")->required();
   report->add_option("--out,-o", report_out, "Report folder")->capture_default_str();
+  ehs::ReportOptions report_opt;
+  report->add_flag("--svg", report_opt.svg, "Also write every plot as SVG");
+  report->add_flag("--gnuplot", report_opt.gnuplot, "Keep report.gp and its .dat files (gnuplot report.gp re-renders the plots)");
   std::string export_file, export_format, export_out;
   auto* exporter = app.add_subcommand("export", "Export the tuned fuzzy compensator as fuzzylite FLL or MATLAB .fis");
   exporter->add_option("result", export_file, "Tuned-result (or config) JSON")->required();
@@ -897,7 +900,7 @@ int run(int argc, char** argv) {
     if (*table) return cmd_table(table_files);
     if (*methods) return cmd_methods();
     if (*summary) return cmd_summary(summary_files);
-    if (*report) return cmd_report(report_files, report_out);
+    if (*report) return cmd_report(report_files, report_out, report_opt);
     if (*exporter) return cmd_export(export_file, export_format, export_out);
     if (*batch) return cmd_batch(batch_args);
     if (*pareto) return cmd_pareto(pareto_args);

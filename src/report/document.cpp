@@ -73,8 +73,10 @@ std::string read_binary(const std::string& path) {
 
 const char* kCss =
     "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;"
-    "color:#222;line-height:1.45}\n"
-    "table{border-collapse:collapse;margin:1em 0;font-size:0.9em}\n"
+    "color:#222;line-height:1.45;overflow-wrap:break-word}\n"
+    // Wide tables scroll inside the page instead of widening it.
+    ".table-wrap{max-width:100%;overflow-x:auto;margin:1em 0}\n"
+    "table{border-collapse:collapse;font-size:0.9em}\n"
     "th,td{border:1px solid #bbb;padding:0.25em 0.5em;text-align:left;vertical-align:top}\n"
     "th{background:#eee}\ntr:nth-child(even) td{background:#fafafa}\n"
     "figure{margin:1.5em 0}\nfigure img{max-width:100%;height:auto;border:1px solid #ddd}\n"
@@ -159,7 +161,7 @@ std::string Document::markdown() const {
       }
       case Block::Kind::figure:
         s += "![" + b.text + "](" + b.png + ")\n\n";
-        s += "*" + b.text + "* ([SVG](" + b.svg + "))\n\n";
+        s += "*" + b.text + "*" + (b.svg.empty() ? std::string() : " ([SVG](" + b.svg + "))") + "\n\n";
         break;
     }
   }
@@ -179,7 +181,7 @@ std::string Document::html(const std::string& title, const std::string& dir) con
       case Block::Kind::paragraph: s += "<p>" + inline_html(b.text) + "</p>\n"; break;
       case Block::Kind::code: s += "<pre>" + html_escape(b.text) + "</pre>\n"; break;
       case Block::Kind::table:
-        s += "<table>\n<tr>";
+        s += "<div class=\"table-wrap\">\n<table>\n<tr>";
         for (const auto& h : b.header) s += "<th>" + inline_html(h) + "</th>";
         s += "</tr>\n";
         for (const auto& r : b.rows) {
@@ -187,12 +189,13 @@ std::string Document::html(const std::string& title, const std::string& dir) con
           for (const auto& c : r) s += "<td>" + inline_html(c) + "</td>";
           s += "</tr>\n";
         }
-        s += "</table>\n";
+        s += "</table>\n</div>\n";
         break;
       case Block::Kind::figure:
         s += "<figure>\n<img alt=\"" + html_escape(b.text) + "\" src=\"data:image/png;base64," +
-             base64(read_binary(dir + "/" + b.png)) + "\">\n<figcaption>" + inline_html(b.text) + " (" +
-             html_escape(b.svg) + " in the report folder)</figcaption>\n</figure>\n";
+             base64(read_binary(dir + "/" + b.png)) + "\">\n<figcaption>" + inline_html(b.text) +
+             (b.svg.empty() ? std::string() : " (" + html_escape(b.svg) + " in the report folder)") +
+             "</figcaption>\n</figure>\n";
         break;
     }
   }

@@ -57,8 +57,8 @@ std::string fmt_list(const std::vector<double>& v) {
 
 /// A double for a gnuplot script (round-trips).
 std::string gp(double v) { return format_g(v, 17); }
-/// A double for a plot data file (10 significant digits are plenty for a picture).
-std::string gd(double v) { return format_g(v, 10); }
+/// A double for a plot data file (7 significant digits resolve far below a pixel).
+std::string gd(double v) { return format_g(v, 7); }
 
 /// A gnuplot double-quoted string.
 std::string gq(const std::string& s) {
@@ -501,7 +501,8 @@ class PlotData {
   int add(const Series& s) {
     std::string& d = data_;
     d += "# " + s.title + "\n";
-    for (const auto& p : s.pts) d += gd(p.x) + " " + gd(p.y) + "\n";
+    // A non-finite point is a break in the line (a blank line for gnuplot).
+    for (const auto& p : s.pts) d += std::isfinite(p.x) && std::isfinite(p.y) ? gd(p.x) + " " + gd(p.y) + "\n" : "\n";
     if (s.pts.empty()) d += "nan nan\n";
     d += "\n\n";
     return blocks_++;
@@ -598,7 +599,12 @@ std::string tics(char ax, double lo, double hi, int target) {
   return std::string("set ") + ax + "tics " + gp(nice_step(hi - lo, target)) + "\n";
 }
 
-constexpr std::size_t kBuckets = 1500;
+/// Time buckets of the envelope of a whole run: about one per pixel column of a 900 px figure
+/// (the min and max of each bucket are kept, so every extreme is still drawn).
+constexpr std::size_t kBuckets = 800;
+/// Cells per axis of a phase-plane panel's data range (a panel is at most ~440 px wide and 400 px
+/// high inside a 900 px figure, so a cell is under a pixel).
+constexpr int kPathCells = 320;
 constexpr double kMm = 1e3;  // errors are plotted in mm (and mm/s)
 
 double horizon(const Input& in) {
@@ -730,6 +736,59 @@ Plot control_plot(const Input& in) {
   return p;
 }
 
+double lo_of(const std::vector<Pt>& pts, char ax) {
+  double lo = INFINITY;
+  for (const auto& p : pts) lo = std::min(lo, ax == 'x' ? p.x : p.y);
+  return lo;
+}
+
+double range_of(const std::vector<Pt>& pts, char ax) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& p : pts) {
+    const double v = ax == 'x' ? p.x : p.y;
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  return hi > lo ? hi - lo : 0.0;
+}
+
+/// A path as a figure of g × g cells over [x0, x1] × [y0, y1] resolves it: every sample snapped to
+/// the centre of its cell, runs of samples in one cell merged, and each segment between two cells
+/// drawn once (a path that retraces itself, as a chattering loop does, is drawn once). Pieces are
+/// separated by NaN points (breaks in the line). With cells smaller than a pixel the picture is
+/// the same as the full path's.
+std::vector<Pt> resolve_path(const std::vector<Pt>& in, double x0, double x1, double y0, double y1, int g) {
+  if (in.size() <= 2 || !(x1 > x0) || !(y1 > y0)) return in;
+  const double wx = (x1 - x0) / g, wy = (y1 - y0) / g;
+  auto cell = [&](const Pt& p) {
+    const long i = std::clamp(static_cast<long>(std::floor((p.x - x0) / wx)), 0L, static_cast<long>(g) - 1);
+    const long j = std::clamp(static_cast<long>(std::floor((p.y - y0) / wy)), 0L, static_cast<long>(g) - 1);
+    return i * g + j;
+  };
+  auto centre = [&](long c) { return Pt{x0 + (static_cast<double>(c / g) + 0.5) * wx, y0 + (static_cast<double>(c % g) + 0.5) * wy}; };
+  std::set<std::pair<long, long>> drawn;
+  std::vector<Pt> out;
+  long prev = -1, last_out = -1;
+  for (const auto& p : in) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const long c = cell(p);
+    if (c == prev) continue;
+    if (prev >= 0) {
+      const auto seg = std::minmax(prev, c);
+      if (drawn.insert(seg).second) {
+        if (last_out != prev) {
+          if (!out.empty()) out.push_back({NAN, NAN});
+          out.push_back(centre(prev));
+        }
+        out.push_back(centre(c));
+        last_out = c;
+      }
+    }
+    prev = c;
+  }
+  if (out.empty() && prev >= 0) out.push_back(centre(prev));
+  return out;
+}
+
 Plot phase_plot(const Input& in) {
   Plot p;
   p.name = "phase_" + in.label;
@@ -742,13 +801,21 @@ Plot phase_plot(const Input& in) {
     body += "set multiplot layout 1," + std::to_string(vs.size()) + " title " +
             gq("Error phase plane: " + in.name + " (" + in.label + ")") + "\n";
   for (const auto* v : vs) {
-    // Every sample (a stride would alias the sampling-rate chattering of sign switching).
+    // Every sample (a stride would alias the sampling-rate chattering of sign switching), then
+    // thinned to what the panel resolves.
     Series s{v->title, color_of(v->key), {}, 1.0, 1};
-    const std::size_t stride = 1 + v->trace.size() / 100000;
-    for (std::size_t i = 0; i < v->trace.size(); i += stride)
-      s.pts.push_back({kMm * v->trace[i].e, kMm * v->trace[i].de});
+    for (const auto& r : v->trace) s.pts.push_back({kMm * r.e, kMm * r.de});
+    // The axes hold the whole path and the MF box (so the box is never clipped).
+    Series frame = s;
+    if (v->cfg.fuzzy) {
+      const auto& f = *v->cfg.fuzzy;
+      frame.pts.push_back({kMm * f.centers_e.front(), kMm * f.centers_de.front()});
+      frame.pts.push_back({kMm * f.centers_e.back(), kMm * f.centers_de.back()});
+    }
+    s.pts = resolve_path(s.pts, lo_of(frame.pts, 'x'), lo_of(frame.pts, 'x') + range_of(frame.pts, 'x'),
+                         lo_of(frame.pts, 'y'), lo_of(frame.pts, 'y') + range_of(frame.pts, 'y'), kPathCells);
     body += vs.size() > 1 ? "set title " + gq(v->title) + "\n" : title_line(in, "Error phase plane");
-    body += "unset object 1\nset key off\n" + axis('x', {s}, 5, 0.02) + axis('y', {s}, 6, 0.02);
+    body += "unset object 1\nset key off\n" + axis('x', {frame}, 5, 0.03) + axis('y', {frame}, 6, 0.03);
     if (v->cfg.fuzzy) {
       const auto& f = *v->cfg.fuzzy;
       body += "set object 1 rect from " + gp(kMm * f.centers_e.front()) + "," + gp(kMm * f.centers_de.front()) +
@@ -767,19 +834,66 @@ Plot phase_plot(const Input& in) {
   return p;
 }
 
-/// The piecewise-linear MFs of one input, exactly at their vertices (via ehs::membership).
-std::vector<Series> mf_series(const std::vector<double>& c, double lo, double hi, double scale) {
+/// The piecewise-linear MFs of one input, exactly at their vertices (via ehs::membership); with
+/// `sub` > 1 every segment is also sampled at sub-1 inner points (for a nonlinear axis, where a
+/// straight segment of the data is a curve on the page).
+std::vector<Series> mf_series(const std::vector<double>& c, double lo, double hi, double scale, int sub = 1) {
   std::vector<Series> out;
   const int n = static_cast<int>(c.size());
   std::vector<double> xs{lo};
   xs.insert(xs.end(), c.begin(), c.end());
   xs.push_back(hi);
+  std::vector<double> xx;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    for (int k = 0; k < sub; ++k) xx.push_back(xs[i] + (xs[i + 1] - xs[i]) * k / sub);
+  xx.push_back(xs.back());
   for (int j = 0; j < n; ++j) {
     Series s{"MF " + std::to_string(j + 1), kColor[j % 10], {}, 1.8, 1};
-    for (double x : xs) s.pts.push_back({scale * x, membership<double>(std::span<const double>(c), j, x)});
+    for (double x : xx) s.pts.push_back({scale * x, membership<double>(std::span<const double>(c), j, x)});
     out.push_back(s);
   }
   return out;
+}
+
+/// Centres whose gaps differ by more than this factor are drawn on an asinh axis (linear near
+/// 0, logarithmic far out), so the inner sets do not merge into one spike.
+constexpr double kMfGapRatio = 4.0;
+
+/// The asinh scale of an MF axis: the smallest gap between neighbouring centres (in plot units),
+/// or 0 for a linear axis.
+double mf_asinh_scale(const std::vector<double>& c, double scale) {
+  double gmin = INFINITY, gmax = 0;
+  for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+    gmin = std::min(gmin, c[i + 1] - c[i]);
+    gmax = std::max(gmax, c[i + 1] - c[i]);
+  }
+  return gmin > 0 && gmax > kMfGapRatio * gmin ? scale * gmin : 0.0;
+}
+
+/// Tics of an asinh axis with scale s over [lo, hi]: 0 and ±{1, 2, 5}·10^k, the ones at least a
+/// tenth of the axis apart on the page.
+std::string asinh_tics(double s, double lo, double hi) {
+  auto t = [s](double x) { return std::asinh(x / s); };
+  const double span = t(hi) - t(lo);
+  std::vector<double> cand{0.0};
+  const double m = std::max(std::fabs(lo), std::fabs(hi));
+  for (double e = std::floor(std::log10(s)) - 1; std::pow(10.0, e) <= m; ++e)
+    for (double k : {1.0, 2.0, 5.0}) {
+      const double v = k * std::pow(10.0, e);
+      if (v <= m) cand.push_back(v), cand.push_back(-v);
+    }
+  std::sort(cand.begin(), cand.end(), [](double a, double b) { return std::fabs(a) > std::fabs(b); });  // far out first
+  std::vector<double> kept;
+  for (double v : cand) {
+    if (v < lo || v > hi) continue;
+    bool ok = true;
+    for (double k : kept) ok &= std::fabs(t(v) - t(k)) >= span / 10;
+    if (ok) kept.push_back(v);
+  }
+  std::sort(kept.begin(), kept.end());
+  std::string r = "set xtics (";
+  for (std::size_t i = 0; i < kept.size(); ++i) r += (i ? ", " : "") + gq(format_g(kept[i], 3)) + " " + gp(kept[i]);
+  return r + ")\n";
 }
 
 Plot membership_plot(const Input& in) {
@@ -796,26 +910,55 @@ Plot membership_plot(const Input& in) {
     if (in.cfg.reference) sets.push_back({"heuristic (reference)", &*in.cfg.reference});
   }
   p.height = 120 + 200 * static_cast<int>(sets.size());
-  std::string body = std::string(kPrologue) + "set key off\nset yrange [0:1.15]\nset ytics 0,0.5,1\n";
+  std::string body = std::string(kPrologue) + "set key off\nset yrange [0:1.2]\nset ytics 0,0.5,1\n";
   body += "set multiplot layout " + std::to_string(sets.size()) + ",2 title " +
           gq("Membership functions: " + in.name + " (" + in.label + ")") + "\n";
+  bool any_asinh = false;
   for (const auto& [title, f] : sets) {
     for (int input = 0; input < 2; ++input) {
       const auto& c = input == 0 ? f->centers_e : f->centers_de;
-      const double span = c.back() - c.front();
-      const double lo = c.front() - 0.12 * span, hi = c.back() + 0.12 * span;
-      body += "set title " + gq(title + (input == 0 ? ": e" : ": e'")) + "\n";
+      const double sc = mf_asinh_scale(c, kMm);
+      // Linear: 12 % of the span beyond the outer centres; asinh: the same share of the page.
+      double lo, hi;
+      if (sc > 0) {
+        auto t = [sc](double x) { return std::asinh(kMm * x / sc); };
+        const double w = 0.12 * (t(c.back()) - t(c.front()));
+        lo = sc * std::sinh(t(c.front()) - w) / kMm;
+        hi = sc * std::sinh(t(c.back()) + w) / kMm;
+      } else {
+        const double span = c.back() - c.front();
+        lo = c.front() - 0.12 * span;
+        hi = c.back() + 0.12 * span;
+      }
+      any_asinh |= sc > 0;
+      body += "set title " + gq(title + (input == 0 ? ": e" : ": e'") + (sc > 0 ? " (asinh axis)" : "")) + "\n";
       body += std::string("set xlabel ") + (input == 0 ? "'e (mm)'" : "\"e' (mm/s)\"") + "\n";
-      body += "set ylabel 'membership'\nset xrange [" + gp(kMm * lo) + ":" + gp(kMm * hi) + "]\n" +
-              tics('x', kMm * lo, kMm * hi, 6);
-      body += panel(d, dat, mf_series(c, lo, hi, kMm));
+      body += "set ylabel 'membership'\n";
+      if (sc > 0)
+        body += "set nonlinear x via asinh(x/" + gp(sc) + ") inverse " + gp(sc) + "*sinh(x)\n" +
+                "set xrange [" + gp(kMm * lo) + ":" + gp(kMm * hi) + "]\n" + asinh_tics(sc, kMm * lo, kMm * hi);
+      else
+        body += "unset nonlinear x\nset xrange [" + gp(kMm * lo) + ":" + gp(kMm * hi) + "]\n" +
+                tics('x', kMm * lo, kMm * hi, 6);
+      // Each set named at its peak (E1..EN, dE1..dEN as in the FLL/FIS exports).
+      body += "unset label\n";
+      for (std::size_t j = 0; j < c.size(); ++j)
+        body += "set label " + std::to_string(j + 1) + " " + gq((input == 0 ? "E" : "dE") + std::to_string(j + 1)) +
+                " at " + gp(kMm * c[j]) + ",1.08 center font ',8' tc rgb " + gq(kColor[j % 10]) + "\n";
+      body += panel(d, dat, mf_series(c, lo, hi, kMm, sc > 0 ? 24 : 1));
     }
   }
+  body += "unset label\nunset nonlinear x\n";
   body += "unset multiplot\n";
   p.body = body;
   p.data = d.text();
   p.caption = "Membership functions of e (mm) and e' (mm/s): triangles, with shoulders at 1 beyond the outermost "
-              "centres; " + in.name + ": " +
+              "centres, each set named at its peak (E1..EN, dE1..dEN as in the exports); " +
+              std::string(any_asinh ? "panels marked asinh have an axis linear near 0 and logarithmic far out "
+                                      "(x' = asinh(x/g), g the smallest gap between centres), so the inner sets stay "
+                                      "apart; "
+                                    : "") +
+              in.name + ": " +
               (in.tuned ? "the start set, the heuristic reference when present, and the tuned set"
                         : "the config's set (and its heuristic reference when present)") +
               "; each panel has its own scale.";
@@ -861,6 +1004,90 @@ Plot convergence_plot(const std::vector<Input>& inputs) {
            panel(d, dat, ss);
   p.data = d.text();
   p.caption = "Convergence of the optimizers: best objective against evaluations (winning start), one line per result.";
+  return p;
+}
+
+/// The headline: every compensator of the inputs in the MSE-chattering plane (log-log), by kind
+/// (uncompensated, the study's equal and heuristic sets, tuned, others) and controller, with the
+/// non-dominated tuned results of each controller joined (the front, where there are two).
+Plot tradeoff_plot(const std::vector<Input>& inputs) {
+  Plot p;
+  p.name = "mse_chattering";
+  p.height = 680;
+  PlotData d;
+  const std::string dat = p.name + ".dat";
+  const char* kinds[] = {"uncompensated", "equal sets (study)", "heuristic sets (study)", "tuned", "other sets"};
+  const char* kind_color[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd"};
+  const int fam_pt[] = {7, 5, 9};  // FL circle, SM (sat) square, SM (sign) triangle
+  struct Point {
+    int kind, fam;
+    double mse, chat;
+    std::string label;
+  };
+  std::vector<Point> pts;
+  for (const auto& in : inputs)
+    for (const auto& v : in.v) {
+      const Numbers n = numbers_of(in, v, inputs);
+      if (!(n.mse > 0) || !(n.chat > 0)) continue;  // log axes
+      const FuzzySpec* f = v.cfg.fuzzy ? &*v.cfg.fuzzy : nullptr;
+      const SetKind k = classify(v.cfg, f);
+      const int kind = v.key == "tuned" ? 3 : !f ? 0 : k == SetKind::equal ? 1 : k == SetKind::heuristic ? 2 : 4;
+      const int fam = static_cast<int>(family_of(v.cfg));
+      bool dup = false;
+      for (const auto& q : pts) dup |= q.kind == kind && q.fam == fam && q.mse == n.mse && q.chat == n.chat;
+      // Labels: a tuned result or a plain config by its input, an uncompensated controller by its name.
+      const std::string label = v.key == "tuned" || v.key == "config" ? in.label
+                                : !f ? std::string(family_name(family_of(v.cfg))) + ", no fuzzy"
+                                     : std::string();
+      if (!dup) pts.push_back({kind, fam, n.mse, n.chat, label});
+    }
+  if (pts.empty()) return p;
+  std::vector<Series> ss;
+  for (int fam = 0; fam < 3; ++fam) {
+    // The front: tuned points of this controller that no other tuned point beats in both.
+    std::vector<Pt> front;
+    for (const auto& a : pts) {
+      if (a.kind != 3 || a.fam != fam) continue;
+      bool dominated = false;
+      for (const auto& b : pts)
+        dominated |= b.kind == 3 && b.fam == fam && b.mse <= a.mse && b.chat <= a.chat && (b.mse < a.mse || b.chat < a.chat);
+      if (!dominated) front.push_back({a.mse, a.chat});
+    }
+    std::sort(front.begin(), front.end(), [](const Pt& a, const Pt& b) { return a.x < b.x; });
+    if (front.size() >= 2)
+      ss.push_back({std::string("front of the tuned ") + family_name(static_cast<Family>(fam)) + " results", "#888888",
+                    front, 1.2, 2});
+  }
+  for (int kind = 0; kind < 5; ++kind)
+    for (int fam = 0; fam < 3; ++fam) {
+      Series s{std::string(kinds[kind]) + ", " + family_name(static_cast<Family>(fam)), kind_color[kind], {}, 1.0, 1,
+               "points pt " + std::to_string(fam_pt[fam]) + " ps 1.6"};
+      for (const auto& q : pts)
+        if (q.kind == kind && q.fam == fam) s.pts.push_back({q.mse, q.chat});
+      if (!s.pts.empty()) ss.push_back(s);
+    }
+  // Labels above and below their points by turns (in MSE order), so neighbours do not overlap.
+  std::vector<const Point*> lab;
+  for (const auto& q : pts)
+    if (!q.label.empty()) lab.push_back(&q);
+  std::sort(lab.begin(), lab.end(), [](const Point* a, const Point* b) { return a->mse < b->mse; });
+  std::string labels;
+  for (std::size_t i = 0; i < lab.size(); ++i)
+    labels += "set label " + std::to_string(i + 1) + " " + gq(lab[i]->label) + " at " + gp(lab[i]->mse) + "," +
+              gp(lab[i]->chat) + (i % 2 ? " offset 1,-0.9" : " offset 1,0.8") + " font ',8' tc rgb '#444444'\n";
+  p.body = std::string(kPrologue) +
+           "set title 'Tracking MSE against chattering: every compensator of this report (log scales)'\n"
+           "set xlabel 'MSE (m², log scale; lower is better)'\nset ylabel 'chattering (V/s, log scale; lower is "
+           "calmer)'\nset logscale xy\nset format x '%.0e'\nset format y '%g'\nset offsets graph 0.05, graph 0.12, "
+           "graph 0.1, graph 0.1\nset key below horizontal maxcols 3 font ',9' samplen 2\nset rmargin 4\n" +
+           labels + panel(d, dat, ss) + "unset label\n";
+  p.data = d.text();
+  p.caption = "Headline: the tracking MSE (m²) and the chattering (mean |Δsat(u)| per second, V/s) of every "
+              "compensator in this report, both on log scales: colour = which compensator (uncompensated controller, "
+              "the study's equal and heuristic sets, the tuned result, other sets), marker = controller (circle FL, "
+              "square SM (sat), triangle SM (sign)); tuned and uncompensated points are labelled with their input. "
+              "Down and left is better on both; the dashed grey line joins the tuned results of one controller that "
+              "no other tuned result beats on both (the front), where there are two or more.";
   return p;
 }
 
@@ -917,6 +1144,121 @@ void sets_table(Document& doc, const Input& in) {
   doc.table({"set", "rules, t-norm", "centres of e (m)", "centres of e' (m/s)", "outputs D"}, rows);
 }
 
+constexpr const char* kSensitivityText =
+    "kv sensitivity (spread): the tuned compensator re-simulated with the valve gain kv changed by 8 relative "
+    "amounts between -1e-9 and +1e-9 (far below any real tolerance); spread = (largest - smallest of those 8 MSEs) "
+    "/ the MSE at the nominal kv. A smooth closed loop moves by about 1e-9 (shown as ~0 %); a spread of several % "
+    "means the tuned point sits in a chaotic region of the loop (docs/MODEL.md section 8): its exact MSE is not "
+    "reproducible on a real plant, though its level may be.";
+
+/// What a tuned result optimised, read from its own document (config.tuning, parameters,
+/// stop_criteria, method): the objective, the rule base, the free values with their symmetry,
+/// bounds and constraints, the stop criteria; then one row per free value.
+void optimisation_section(Document& doc, const Input& in) {
+  const Config& c = in.cfg;
+  const TuningSpec& t = c.tuning;
+  const json& d = in.doc;
+  const std::string method = d.value("method", "?");
+  const bool ceres = method.rfind("ceres", 0) == 0;
+  std::vector<std::vector<std::string>> rows;
+  // Objective.
+  std::string obj = ceres ? "least squares on the sampled tracking errors, residuals r_k = e_k/√(n·S) over n samples "
+                            "and S scenarios, so the Ceres cost is MSE/2 (the chattering and effort weights do not "
+                            "apply)"
+                          : "MSE (m²)";
+  if (!ceres) {
+    if (t.w_chattering > 0) obj += " + " + fmtg(t.w_chattering, 4) + " m²/(V/s) × chattering (V/s)";
+    if (t.w_effort > 0) obj += " + " + fmtg(t.w_effort, 4) + " m²/V² × effort (V²)";
+    if (t.w_chattering == 0 && t.w_effort == 0) obj += " alone (weights w_chattering = w_effort = 0)";
+  }
+  rows.push_back({"objective (minimised)", obj});
+  rows.push_back({"diverged run", "objective = " + fmtg(t.divergence_penalty, 4) +
+                                      " m² × (2 - t_div/T), worse than any run that finishes"});
+  if (!c.scenarios_json.is_null()) {
+    std::string agg = c.scenarios.aggregate;
+    if (agg == "cvar") agg += " (mean of the worst " + fmtg(c.scenarios.cvar_alpha, 3) + " fraction)";
+    rows.push_back({"scenarios", std::to_string(c.train.size()) + " training scenario(s), objective aggregated by " +
+                                     agg + (c.validation.empty() ? std::string()
+                                                                 : "; " + std::to_string(c.validation.size()) +
+                                                                       " held-out validation scenario(s), not optimised")});
+  } else {
+    rows.push_back({"scenarios", "the nominal plant only"});
+  }
+  if (c.fuzzy) {
+    const FuzzySpec& f = *c.fuzzy;
+    rows.push_back({"rule base", std::string(name_of(f.rules)) + ", t-norm " + name_of(f.tnorm) + ", " +
+                                     std::to_string(f.centers_e.size()) + " sets of e × " +
+                                     std::to_string(f.centers_de.size()) + " sets of e', " +
+                                     std::to_string(f.rule_outputs().size()) + " rule outputs"});
+  }
+  std::string groups;
+  if (t.free_centers_e) groups += "centres of e";
+  if (t.free_centers_de) groups += std::string(groups.empty() ? "" : ", ") + "centres of e'";
+  if (t.free_outputs) groups += std::string(groups.empty() ? "" : ", ") + "rule outputs D";
+  const std::size_t nfree = d.contains("parameters") && d["parameters"].is_array() ? d["parameters"].size() : 0;
+  rows.push_back({"free values", std::to_string(nfree) + " (" + (groups.empty() ? "none" : groups) +
+                                     "); the other values stay as in the start set. Centres are tuned as positive "
+                                     "increments c_k - c_(k-1), so they stay sorted"});
+  rows.push_back({"symmetry", t.odd ? "odd: c_(-k) = -c_k and D_(-k) = -D_k, the middle centre fixed at 0 (only one "
+                                      "half is free)"
+                                    : "free: every centre and output on its own"});
+  // Effective bounds (0 in the config = 4 × the start's outermost value).
+  const Variant* st = in.find("start");
+  const FuzzySpec* s0 = st && st->cfg.fuzzy ? &*st->cfg.fuzzy : nullptr;
+  auto outer = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m = std::max(m, std::fabs(x));
+    return m;
+  };
+  auto bound = [&](double cfg, const std::vector<double>* start, const char* unit) {
+    if (cfg > 0) return fmtg(cfg, 4) + " " + unit + " (set)";
+    if (!start) return std::string("4 × the start's outermost value");
+    return fmtg(4.0 * outer(*start), 4) + " " + unit + " (4 × the start's " + fmtg(outer(*start), 4) + ")";
+  };
+  std::string b;
+  if (t.free_centers_e) b += "outermost centre of e within ±" + bound(t.max_center_e, s0 ? &s0->centers_e : nullptr, "m");
+  if (t.free_centers_de)
+    b += std::string(b.empty() ? "" : "; ") + "outermost centre of e' within ±" +
+         bound(t.max_center_de, s0 ? &s0->centers_de : nullptr, "m/s");
+  if (t.free_outputs)
+    b += std::string(b.empty() ? "" : "; ") + "every output D within ±" +
+         bound(t.max_output, s0 ? &s0->outputs : nullptr, c.spec.controller.type == ControllerType::fl ? "V" : "m/s³");
+  if (t.free_centers_e || t.free_centers_de)
+    b += "; neighbouring centres at least " + fmtg(t.min_gap_fraction, 3) + " × the bound apart";
+  rows.push_back({"bounds", b.empty() ? "–" : b});
+  rows.push_back({"constraints", t.order_constraints
+                                     ? "the sum of the increments (the outermost centre) ≤ its bound, as an inequality "
+                                       "constraint (order_constraints; COBYLA and ISRES honour it)"
+                                     : "none beyond the bounds (order_constraints off: a single increment can reach the "
+                                       "bound, and the sum may pass it)"});
+  std::string stop;
+  if (d.contains("stop_criteria") && d["stop_criteria"].is_object()) {
+    const json& sc = d["stop_criteria"];
+    stop = "at most " + std::to_string(sc.value("max_evals", 0L)) + " evaluations per start";
+    if (sc.value("xtol_rel", 0.0) > 0) stop += ", xtol_rel " + fmtg(sc.value("xtol_rel", 0.0), 3);
+    if (sc.value("ftol_rel", 0.0) > 0) stop += ", ftol_rel " + fmtg(sc.value("ftol_rel", 0.0), 3);
+    if (sc.value("max_time_s", 0.0) > 0) stop += ", at most " + fmtg(sc.value("max_time_s", 0.0), 3) + " s";
+  }
+  rows.push_back({"method", method + ", seed " + std::to_string(d.value("seed", 0ULL)) + ", " +
+                                std::to_string(d.value("starts", 1)) + " start(s)" + (stop.empty() ? "" : "; " + stop)});
+  if (d.contains("sensitivity") && d["sensitivity"].is_object()) {
+    const json& se = d["sensitivity"];
+    rows.push_back({"kv sensitivity", "MSE " + fmt_mse(se.value("mse_min", NAN)) + " to " +
+                                          fmt_mse(se.value("mse_max", NAN)) + " m² under kv × (1 ± 1e-9), spread " +
+                                          fmt_pct(se.value("relative_spread", NAN)) + " of the nominal " +
+                                          fmt_mse(se.value("mse_nominal", NAN)) + " m²"});
+  }
+  doc.paragraph("What was optimised (from the result's `config.tuning`, `parameters` and `stop_criteria`):");
+  doc.table({"setting", "value"}, rows);
+  if (nfree > 0) {
+    std::vector<std::vector<std::string>> pr;
+    for (const auto& p : d["parameters"])
+      pr.push_back({"`" + p.value("name", "?") + "`", fmtg(p.value("lower", NAN), 4), fmtg(p.value("upper", NAN), 4),
+                    fmtg(p.value("start", NAN), 6), fmtg(p.value("tuned", NAN), 6)});
+    doc.table({"free value", "lower bound", "upper bound", "start", "tuned"}, pr);
+  }
+}
+
 std::string inputs_kind(const Input& in) {
   std::string ctrl = family_name(family_of(in.cfg));
   if (!in.tuned) return "config, " + ctrl + (in.cfg.fuzzy ? set_suffix(*in.cfg.fuzzy) : "");
@@ -925,7 +1267,7 @@ std::string inputs_kind(const Input& in) {
 
 }  // namespace
 
-void write_report(const std::vector<std::string>& files, const std::string& out_dir) {
+void write_report(const std::vector<std::string>& files, const std::string& out_dir, const ReportOptions& opt) {
   if (files.empty()) throw ConfigError("report: no inputs (expected tuned-result or config JSON files)");
   if (report::find_program("gnuplot").empty())
     throw std::runtime_error("gnuplot: not found in PATH (expected gnuplot to render the report's plots; "
@@ -962,7 +1304,11 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
     add(phase_plot(in));
     if (in.cfg.fuzzy || in.cfg.reference) add(membership_plot(in));
   }
-  std::optional<std::size_t> convergence, switching;
+  std::optional<std::size_t> convergence, switching, tradeoff;
+  if (Plot t = tradeoff_plot(inputs); !t.body.empty()) {
+    tradeoff = plots.size();
+    plots.push_back(std::move(t));
+  }
   if (Plot c = convergence_plot(inputs); !c.body.empty()) {
     convergence = plots.size();
     plots.push_back(std::move(c));
@@ -986,9 +1332,11 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
     }
   }
   std::string script = "# Rendered by ehstune report; re-run with `gnuplot report.gp` in this folder.\n";
+  std::vector<bool> kinds{true};  // PNG, then SVG on request
+  if (opt.svg) kinds.push_back(false);
   for (const auto& p : plots) {
     write_file_atomic((fs::path(out_dir) / (p.name + ".dat")).string(), p.data);
-    for (bool png : {true, false}) {
+    for (bool png : kinds) {
       script += "\n" + terminal(p, png) + "set output " + gq(p.name + (png ? ".png" : ".svg")) + "\n" + p.body +
                 "unset output\n";
     }
@@ -997,8 +1345,13 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
   for (const auto& p : plots)
     for (const char* ext : {".png", ".svg"}) fs::remove(fs::path(out_dir) / (p.name + ext), ec);
   report::run_gnuplot(out_dir, "report.gp");
+  if (!opt.gnuplot) {  // the sources were only needed to render
+    for (const auto& p : plots) fs::remove(fs::path(out_dir) / (p.name + ".dat"), ec);
+    fs::remove(fs::path(out_dir) / "report.gp", ec);
+  }
+  const std::string svg_ext = opt.svg ? ".svg" : ".png";
   for (const auto& p : plots)
-    for (const char* ext : {".png", ".svg"}) {
+    for (const std::string& ext : {std::string(".png"), svg_ext}) {
       const fs::path f = fs::path(out_dir) / (p.name + ext);
       if (!fs::is_regular_file(f) || fs::file_size(f) == 0)
         throw std::runtime_error("gnuplot: did not render " + f.string());
@@ -1025,6 +1378,12 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
     doc.table({"label", "file", "name", "kind", "method", "evaluations", "wall time (s)", "complete"}, rows);
   }
 
+  if (tradeoff) {
+    doc.heading(2, "MSE against chattering");
+    const Plot& p = plots[*tradeoff];
+    doc.figure(p.name + ".png", opt.svg ? p.name + ".svg" : "", p.caption);
+  }
+
   doc.heading(2, "Table 1: the study and ehstune");
   doc.paragraph("The study's columns are its own numbers as printed (docs/MODEL.md §6); its SM rows are compared with "
                 "ehstune's boundary-layer SM (sat). ehstune's columns are read from the result files: for a tuned "
@@ -1044,17 +1403,20 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
     if (in.tuned) rr.push_back({in.label, in.doc});
   if (!rr.empty()) {
     doc.heading(2, "Tuned results");
+    doc.paragraph("One row per tuned result (what each one optimised is stated in its own section below). "
+                  "tuned/heuristic = MSE tuned / MSE of the study's heuristic sets; better than start = 1 - MSE "
+                  "tuned / MSE start. " + std::string(kSensitivityText));
     doc.markdown_table(results_table(rr));
   }
   if (convergence) {
     doc.heading(2, "Convergence");
     const Plot& p = plots[*convergence];
-    doc.figure(p.name + ".png", p.name + ".svg", p.caption);
+    doc.figure(p.name + ".png", opt.svg ? p.name + ".svg" : "", p.caption);
   }
   if (switching) {
     doc.heading(2, "Sliding mode: sign against sat");
     const Plot& p = plots[*switching];
-    doc.figure(p.name + ".png", p.name + ".svg", p.caption);
+    doc.figure(p.name + ".png", opt.svg ? p.name + ".svg" : "", p.caption);
   }
   for (const auto& in : inputs) {
     doc.heading(2, in.label + ": " + in.name);
@@ -1068,17 +1430,27 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
       if (!in.start_source.empty()) intro += " Start set: " + in.start_source + ".";
     }
     doc.paragraph(intro);
+    if (in.tuned) optimisation_section(doc, in);
     sets_table(doc, in);
     for (const auto& n : in.notes) doc.paragraph(n);
     for (std::size_t i : per_input[in.label]) {
       const Plot& p = plots[i];
-      doc.figure(p.name + ".png", p.name + ".svg", p.caption);
+      doc.figure(p.name + ".png", opt.svg ? p.name + ".svg" : "", p.caption);
     }
   }
   doc.heading(2, "Files");
-  doc.paragraph("Every plot is a PNG (shown here) and an SVG next to it, rendered by gnuplot from `report.gp` and "
-                "the `.dat` files in this folder (`gnuplot report.gp` re-renders them). report.md and report.html "
-                "hold the same content; the HTML page has the images inline.");
+  doc.paragraph(std::string("Every plot is a PNG rendered by gnuplot") +
+                (opt.svg ? ", with an SVG of it next to it" : "") +
+                (opt.gnuplot ? ", from `report.gp` and the `.dat` files in this folder (`gnuplot report.gp` "
+                               "re-renders them)"
+                             : "") +
+                ". Plot data are reduced to what the figures resolve: time series as the minimum and maximum of each "
+                "of 800 time buckets (about one per pixel column), phase-plane paths snapped to a 320 × 320 grid "
+                "per panel (under a pixel). report.md and report.html hold the same content; the HTML page has the "
+                "images inline." +
+                (opt.svg && opt.gnuplot ? ""
+                                        : " `ehstune report --svg` adds SVG plots, `--gnuplot` keeps the gnuplot "
+                                          "script and data."));
 
   write_file_atomic((fs::path(out_dir) / "report.md").string(), doc.markdown());
   write_file_atomic((fs::path(out_dir) / "report.html").string(), doc.html("ehstune report", out_dir));

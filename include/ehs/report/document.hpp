@@ -15,7 +15,7 @@ struct Block {
   std::string text;                            ///< heading / paragraph / code text, figure caption
   std::vector<std::string> header;             ///< table header
   std::vector<std::vector<std::string>> rows;  ///< table rows
-  std::string png, svg;                        ///< figure files (relative to the report folder)
+  std::string png, svg;                        ///< figure files (relative to the report folder; svg may be "")
 };
 
 class Document {

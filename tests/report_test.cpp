@@ -641,8 +641,14 @@ TEST_F(Report, MembershipPlotsShowTheInnerSetsLabelled) {
   EXPECT_EQ(blocks[2 * 7].size(), 8u * 24u + 1u);  // heuristic, e: asinh, 24 points per segment
 }
 
-TEST_F(Report, PhasePlaneBoxIsInsideTheAxes) {
-  const std::string gp = slurp(out() / "report.gp");
+TEST(ReportPhase, MfBoxIsInsideTheAxes) {
+  // The committed COBYLA FL result: its tuned centres reach ±84 mm while the tuned error stays
+  // within ±6 mm, so axes fitted to the path alone would clip the box.
+  const fs::path dir = fs::temp_directory_path() / ("ehs_report_phase_" + std::to_string(::getpid()));
+  ehs::ReportOptions o;
+  o.gnuplot = true;
+  ehs::write_report({std::string(EHS_SOURCE_DIR) + "/results/paper/fl_equal.cobyla.json"}, (dir / "r").string(), o);
+  const std::string gp = slurp(dir / "r" / "report.gp");
   int boxes = 0;
   for (std::size_t p = gp.find("set object 1 rect from "); p != std::string::npos; p = gp.find("set object 1 rect from ", p + 1)) {
     // The ranges set just before the box.
@@ -657,7 +663,9 @@ TEST_F(Report, PhasePlaneBoxIsInsideTheAxes) {
     EXPECT_GT(y1, by1);
     ++boxes;
   }
-  EXPECT_EQ(boxes, 2 * 2);  // start and tuned of the tuned result, in the PNG and the SVG
+  EXPECT_EQ(boxes, 2);  // the start and tuned panels
+  std::error_code ec;
+  fs::remove_all(dir, ec);
 }
 
 TEST_F(Report, PlotDataAreDecimatedToWhatAFigureResolves) {

@@ -1076,8 +1076,9 @@ Plot tradeoff_plot(const std::vector<Input>& inputs) {
     labels += "set label " + std::to_string(i + 1) + " " + gq(lab[i]->label) + " at " + gp(lab[i]->mse) + "," +
               gp(lab[i]->chat) + (i % 2 ? " offset 1,-0.9" : " offset 1,0.8") + " font ',8' tc rgb '#444444'\n";
   p.body = std::string(kPrologue) +
-           "set title 'Tracking MSE against chattering: every compensator of this report (log scales)'\n"
-           "set xlabel 'MSE (m², log scale; lower is better)'\nset ylabel 'chattering (V/s, log scale; lower is "
+           // gnuplot puts a key below over the x label: the x axis is named in the title instead.
+           "set title 'Tracking MSE (x axis, m²) against chattering, log scales: every compensator here'\n"
+           "unset xlabel\nset ylabel 'chattering (V/s, log scale; lower is "
            "calmer)'\nset logscale xy\nset format x '%.0e'\nset format y '%g'\nset offsets graph 0.05, graph 0.12, "
            "graph 0.1, graph 0.1\nset key below horizontal maxcols 3 font ',9' samplen 2\nset rmargin 4\n" +
            labels + panel(d, dat, ss) + "unset label\n";

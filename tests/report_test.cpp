@@ -18,6 +18,7 @@
 #include "ehs/sim/run.hpp"
 #include "ehs/tune/summary.hpp"
 #include "ehs/tune/tuner.hpp"
+#include "cli_util.hpp"
 
 namespace {
 
@@ -735,6 +736,25 @@ TEST(ReportDefault, FolderHoldsPngsOnlyAndStaysUnderOneMegabytePerInput) {
   EXPECT_NE(md.find("`ehstune report --svg` adds SVG plots"), std::string::npos);
   std::error_code ec;
   fs::remove_all(dir, ec);
+}
+
+TEST(ReportCli, SvgAndGnuplotFlagsAddTheVectorPlotsAndTheSources) {
+  ehs_test::TempDir tmp("ehs_report_cli");
+  const fs::path cwd = tmp.subdir("w");
+  const auto r = ehs_test::run_cli({"report", paper("sm_sign.json"), "--out", "plain"}, cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = ehs_test::run_cli({"report", paper("sm_sign.json"), "--out", "full", "--svg", "--gnuplot"}, cwd);
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  for (const char* n : {"tracking_sm_sign", "error_sm_sign", "control_sm_sign", "phase_sm_sign", "mse_chattering"}) {
+    EXPECT_TRUE(fs::is_regular_file(cwd / "plain" / (std::string(n) + ".png"))) << n;
+    EXPECT_FALSE(fs::exists(cwd / "plain" / (std::string(n) + ".svg"))) << n;
+    EXPECT_FALSE(fs::exists(cwd / "plain" / (std::string(n) + ".dat"))) << n;
+    EXPECT_TRUE(valid_svg(slurp(cwd / "full" / (std::string(n) + ".svg")))) << n;
+    EXPECT_TRUE(fs::is_regular_file(cwd / "full" / (std::string(n) + ".dat"))) << n;
+  }
+  EXPECT_FALSE(fs::exists(cwd / "plain" / "report.gp"));
+  EXPECT_TRUE(fs::is_regular_file(cwd / "full" / "report.gp"));
+  EXPECT_NE(slurp(cwd / "full" / "report.md").find("([SVG](tracking_sm_sign.svg))"), std::string::npos);
 }
 
 }  // namespace

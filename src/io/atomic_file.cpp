@@ -137,9 +137,16 @@ void write_dir_atomic(const std::string& out_dir, const std::string& option,
   } catch (...) {
     // A failure on a (nearly) full file system is an output error, whatever the writer said
     // (gnuplot only says it could not write a PNG): less than 64 KiB left where it wrote.
+    // Or a writer that says ENOSPC itself (a large PNG can fail with more than that left).
     struct statvfs vs {};
-    const bool full = (::statvfs(tmpl.c_str(), &vs) == 0 || ::statvfs(existing_dir(parent).c_str(), &vs) == 0) &&
-                      static_cast<unsigned long long>(vs.f_bavail) * vs.f_frsize < (64ull << 10);
+    bool full = (::statvfs(tmpl.c_str(), &vs) == 0 || ::statvfs(existing_dir(parent).c_str(), &vs) == 0) &&
+                static_cast<unsigned long long>(vs.f_bavail) * vs.f_frsize < (64ull << 10);
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      full = full || std::string(e.what()).find(std::strerror(ENOSPC)) != std::string::npos;
+    } catch (...) {
+    }
     undo();
     if (full) throw OutputError(clean + ": cannot be written: " + std::strerror(ENOSPC) + " (nothing written)");
     throw;

@@ -1,0 +1,211 @@
+// Exports evaluated by the clients themselves, as a user runs them: the .fis through Octave's
+// fuzzy-logic-toolkit (readfis + evalfis) and the FLL through the stock `fuzzylite` command line
+// at its default tolerance, on the same point sets, against TskCompensator<double>.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <future>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+#include "ehs/config/config.hpp"
+#include "ehs/report/export.hpp"
+
+namespace {
+
+using ehs::FuzzySpec;
+using ehs::RuleBase;
+using ehs::TNorm;
+namespace fs = std::filesystem;
+
+struct Case {
+  std::string name;
+  FuzzySpec spec;
+};
+
+/// The committed tuned results: FL and SM, paired and grid, each with product and with min
+/// (min: the tuned set with the t-norm switched, the file structure is the same).
+std::vector<Case> cases(bool all_tnorms) {
+  std::vector<Case> out;
+  for (const char* r : {"fl_equal.cobyla", "fl_equal_grid.cobyla", "sm_sat_equal.cobyla", "sm_sat_equal_grid.cobyla"}) {
+    const FuzzySpec f = ehs::load_fuzzy_for_export(std::string(EHS_SOURCE_DIR) + "/results/paper/" + r + ".json");
+    for (TNorm t : {TNorm::product, TNorm::min}) {
+      // Octave is slow (~20-40 ms a point): one t-norm per result there, crossed so that each of
+      // FL/SM x paired/grid meets both t-norms once.
+      const bool crossed = (std::string(r).find("grid") != std::string::npos) != (r[0] == 's');
+      if (!all_tnorms && (t == TNorm::min) != crossed) continue;
+      FuzzySpec g = f;
+      g.tnorm = t;
+      out.push_back({std::string(r) + (t == TNorm::min ? ".min" : ".product"), g});
+    }
+  }
+  return out;
+}
+
+/// Inputs of one axis: a grid from 0.6 spans below c_1 to 0.6 above c_N, every centre, points
+/// just beside each centre, midpoints, 100 spans out, and far out (1e3 and 1e5 x the outer centre).
+std::vector<double> axis(const std::vector<double>& c, int n) {
+  const double span = c.back() - c.front(), outer = std::max(std::fabs(c.front()), std::fabs(c.back()));
+  std::vector<double> x;
+  for (int i = 0; i < n; ++i) x.push_back(c.front() - 0.6 * span + 2.2 * span * i / (n - 1));
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    x.push_back(c[j]);
+    x.push_back(c[j] + 1e-7 * span);
+    x.push_back(c[j] - 3e-8 * span);
+    if (j + 1 < c.size()) x.push_back(0.5 * (c[j] + c[j + 1]));
+  }
+  for (double k : {100.0 * span / outer, 1e3, 1e5}) {
+    x.push_back(-k * outer);
+    x.push_back(k * outer);
+  }
+  return x;
+}
+
+struct Points {
+  std::vector<double> e, de, d;  // d: ehstune's value
+  int no_rule = 0;               // points where no rule fires (d = 0 by definition)
+  double max_abs_d = 0;
+};
+
+Points points(const FuzzySpec& f) {
+  Points p;
+  const auto comp = f.make();
+  const auto ae = axis(f.centers_e, 12), ad = axis(f.centers_de, 12);
+  for (double e : ae)
+    for (double de : ad) {
+      p.e.push_back(e);
+      p.de.push_back(de);
+      p.d.push_back(comp(e, de));
+      const auto a = ehs::activate<double>(f.centers_e, e), b = ehs::activate<double>(f.centers_de, de);
+      const int hi_a = a.lo + a.count - 1, hi_b = b.lo + b.count - 1;
+      if (f.rules == RuleBase::paired && (hi_a < b.lo || hi_b < a.lo)) ++p.no_rule;
+    }
+  for (double D : f.outputs) p.max_abs_d = std::max(p.max_abs_d, std::fabs(D));
+  return p;
+}
+
+std::vector<double> read_values(const fs::path& file) {
+  std::istringstream in(ehs_test::slurp(file));
+  std::vector<double> v;
+  std::string word;
+  while (in >> word) v.push_back(std::strtod(word.c_str(), nullptr));
+  return v;
+}
+
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
+}
+
+/// The tool, or a skip outside CI (under CI a missing tool is a failure).
+#define REQUIRE_TOOL(path, what)                                                                  \
+  do {                                                                                            \
+    if ((path).empty()) {                                                                         \
+      if (in_ci()) {                                                                              \
+        FAIL() << what << " is not installed (scripts/install-deps.sh), and CI is set";           \
+      }                                                                                           \
+      GTEST_SKIP() << what << " is not installed (scripts/install-deps.sh installs it)";          \
+    }                                                                                             \
+  } while (0)
+
+void write_points(const fs::path& file, const Points& p, double se = 1, double sd = 1, bool header = false) {
+  std::string s = header ? "e de\n" : "";
+  char buf[96];
+  for (std::size_t i = 0; i < p.e.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g\n", se * p.e[i], sd * p.de[i]);
+    s += buf;
+  }
+  ehs_test::spit(file, s);
+}
+
+TEST(OctaveFis, ReadfisAndEvalfisMatchTheCompensator) {
+  const std::string octave = ehs_test::find_in_path("octave");
+  REQUIRE_TOOL(octave, "octave");
+  ehs_test::TempDir tmp("ehs_octave");
+  const std::vector<Case> cs = cases(false);
+  std::vector<Points> pts;
+  // Two Octave processes (two cores), each evaluating half of the files.
+  std::string script[2];
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    pts.push_back(points(cs[i].spec));
+    const fs::path base = tmp.path() / cs[i].name;
+    ehs_test::spit(base.string() + ".fis", ehs::fis_string(cs[i].spec, cs[i].name));
+    write_points(base.string() + ".txt", pts.back());
+    script[i % 2] += "f = readfis('" + base.string() + ".fis'); y = evalfis(load('" + base.string() +
+                     ".txt'), f); fid = fopen('" + base.string() + ".out', 'w'); fprintf(fid, '%.17g\\n', y); fclose(fid);";
+  }
+  std::future<ehs_test::Cli> run[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path cwd = tmp.subdir("run" + std::to_string(k));
+    const std::string s = "pkg load fuzzy-logic-toolkit; " + script[k];
+    run[k] = std::async(std::launch::async, [=] {
+      return ehs_test::run_program(octave, {"--no-gui", "--quiet", "--norc", "--eval", s}, cwd);
+    });
+  }
+  for (auto& r : run) {
+    const ehs_test::Cli c = r.get();
+    if (c.err.find("package fuzzy-logic-toolkit is not installed") != std::string::npos && !in_ci())
+      GTEST_SKIP() << "octave-fuzzy-logic-toolkit is not installed (scripts/install-deps.sh installs it)";
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+  }
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const Points& p = pts[i];
+    const std::vector<double> y = read_values(tmp.path() / (cs[i].name + ".out"));
+    ASSERT_EQ(y.size(), p.d.size()) << cs[i].name;
+    ASSERT_GE(y.size(), 2000u);
+    if (cs[i].spec.rules == RuleBase::paired) EXPECT_GE(p.no_rule, 200) << cs[i].name;
+    double worst = 0;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      const double diff = std::fabs(y[k] - p.d[k]);
+      if (!(diff <= worst)) {
+        worst = diff;
+        at = k;
+      }
+    }
+    EXPECT_LE(worst, 1e-12 * p.max_abs_d) << cs[i].name << ": at e=" << p.e[at] << " de=" << p.de[at]
+                                          << " Octave " << y[at] << ", ehstune " << p.d[at];
+    std::printf("[ octave   ] %-32s %zu points (%d where no tuned rule fires), max |diff| = %.3g (max|D| = %.6g)\n",
+                cs[i].name.c_str(), y.size(), p.no_rule, worst, p.max_abs_d);
+  }
+}
+
+TEST(FuzzyliteCli, DefaultToleranceMatchesTheCompensator) {
+  const std::string fuzzylite = ehs_test::find_in_path("fuzzylite");
+  REQUIRE_TOOL(fuzzylite, "fuzzylite (Debian package fuzzylite)");
+  ehs_test::TempDir tmp("ehs_fuzzylite");
+  for (const Case& c : cases(true)) {
+    const Points p = points(c.spec);
+    const ehs::FllScaling sc = ehs::fll_scaling(c.spec);
+    const fs::path base = tmp.path() / c.name;
+    ehs_test::spit(base.string() + ".fll", ehs::fll_string(c.spec, c.name));
+    write_points(base.string() + ".fld", p, sc.scale_e, sc.scale_de, true);
+    const ehs_test::Cli r = ehs_test::run_program(
+        fuzzylite, {"-i", base.string() + ".fll", "-of", "fld", "-d", base.string() + ".fld", "-o", base.string() + ".out",
+                    "-decimals", "17", "-dheader", "false", "-dinputs", "false"},
+        tmp.subdir("run"));
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    const std::vector<double> y = read_values(base.string() + ".out");
+    ASSERT_EQ(y.size(), p.d.size()) << c.name;
+    double worst = 0;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      const double diff = std::fabs(y[k] - p.d[k]);
+      if (!(diff <= worst)) {
+        worst = diff;
+        at = k;
+      }
+    }
+    EXPECT_LE(worst, 1e-9 * p.max_abs_d) << c.name << ": at e=" << p.e[at] << " de=" << p.de[at] << " fuzzylite "
+                                         << y[at] << ", ehstune " << p.d[at];
+    std::printf("[ fuzzylite] %-32s %zu points, max |diff| = %.3g (max|D| = %.6g)\n", c.name.c_str(), y.size(), worst,
+                p.max_abs_d);
+  }
+}
+
+}  // namespace

@@ -67,7 +67,7 @@ add_library(ehs::sweep ALIAS ehs_sweep)
 target_link_libraries(ehs_sweep PUBLIC ehs::tune)
 
 # --- reports (Markdown/HTML with gnuplot plots) and fuzzylite/MATLAB exports ---
-add_library(ehs_report src/report/report.cpp src/report/document.cpp src/report/gnuplot.cpp src/report/export.cpp)
+add_library(ehs_report src/report/report.cpp src/report/document.cpp src/report/gnuplot.cpp src/report/export.cpp src/report/export_c.cpp)
 add_library(ehs::report ALIAS ehs_report)
 target_link_libraries(ehs_report PUBLIC ehs::tune)
 

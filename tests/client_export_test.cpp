@@ -30,20 +30,29 @@ struct Case {
 
 /// The committed tuned results: FL and SM, paired and grid, each with product and with min
 /// (min: the tuned set with the t-norm switched, the file structure is the same).
-std::vector<Case> cases(bool all_tnorms) {
+std::vector<Case> cases() {
   std::vector<Case> out;
   for (const char* r : {"fl_equal.cobyla", "fl_equal_grid.cobyla", "sm_sat_equal.cobyla", "sm_sat_equal_grid.cobyla"}) {
     const FuzzySpec f = ehs::load_fuzzy_for_export(std::string(EHS_SOURCE_DIR) + "/results/paper/" + r + ".json");
     for (TNorm t : {TNorm::product, TNorm::min}) {
-      // Octave is slow (~20-40 ms a point): one t-norm per result there, crossed so that each of
-      // FL/SM x paired/grid meets both t-norms once.
-      const bool crossed = (std::string(r).find("grid") != std::string::npos) != (r[0] == 's');
-      if (!all_tnorms && (t == TNorm::min) != crossed) continue;
       FuzzySpec g = f;
       g.tnorm = t;
       out.push_back({std::string(r) + (t == TNorm::min ? ".min" : ".product"), g});
     }
   }
+  return out;
+}
+
+/// Octave's toolkit costs ~17 ms (paired, 19 rules) to ~47 ms (grid, 49 rules) of CPU a point,
+/// so by default two files that between them cover every level once: SM paired with min (the
+/// tenth-of-a-millimetre sets and the no-rule regions) and FL grid with product. EHS_OCTAVE_ALL=1
+/// runs all eight (~9 CPU minutes).
+std::vector<Case> octave_cases() {
+  const char* all = std::getenv("EHS_OCTAVE_ALL");
+  std::vector<Case> out;
+  for (Case& c : cases())
+    if ((all && std::string(all) == "1") || c.name == "sm_sat_equal.cobyla.min" || c.name == "fl_equal_grid.cobyla.product")
+      out.push_back(std::move(c));
   return out;
 }
 
@@ -127,17 +136,25 @@ TEST(OctaveFis, ReadfisAndEvalfisMatchTheCompensator) {
   const std::string octave = ehs_test::find_in_path("octave");
   REQUIRE_TOOL(octave, "octave");
   ehs_test::TempDir tmp("ehs_octave");
-  const std::vector<Case> cs = cases(false);
+  const std::vector<Case> cs = octave_cases();
   std::vector<Points> pts;
-  // Two Octave processes (two cores), each evaluating half of the files.
+  // Two Octave processes (two cores), each evaluating half of the points of every file.
   std::string script[2];
   for (std::size_t i = 0; i < cs.size(); ++i) {
     pts.push_back(points(cs[i].spec));
-    const fs::path base = tmp.path() / cs[i].name;
-    ehs_test::spit(base.string() + ".fis", ehs::fis_string(cs[i].spec, cs[i].name));
-    write_points(base.string() + ".txt", pts.back());
-    script[i % 2] += "f = readfis('" + base.string() + ".fis'); y = evalfis(load('" + base.string() +
-                     ".txt'), f); fid = fopen('" + base.string() + ".out', 'w'); fprintf(fid, '%.17g\\n', y); fclose(fid);";
+    const Points& all = pts.back();
+    const std::string base = (tmp.path() / cs[i].name).string();
+    ehs_test::spit(base + ".fis", ehs::fis_string(cs[i].spec, cs[i].name));
+    const std::size_t half = all.e.size() / 2;
+    for (int k = 0; k < 2; ++k) {
+      Points part;
+      part.e.assign(all.e.begin() + (k ? half : 0), k ? all.e.end() : all.e.begin() + half);
+      part.de.assign(all.de.begin() + (k ? half : 0), k ? all.de.end() : all.de.begin() + half);
+      const std::string b = base + "." + std::to_string(k);
+      write_points(b + ".txt", part);
+      script[k] += "f = readfis('" + base + ".fis'); y = evalfis(load('" + b + ".txt'), f); fid = fopen('" + b +
+                   ".out', 'w'); fprintf(fid, '%.17g\\n', y); fclose(fid);";
+    }
   }
   std::future<ehs_test::Cli> run[2];
   for (int k = 0; k < 2; ++k) {
@@ -155,10 +172,13 @@ TEST(OctaveFis, ReadfisAndEvalfisMatchTheCompensator) {
   }
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const Points& p = pts[i];
-    const std::vector<double> y = read_values(tmp.path() / (cs[i].name + ".out"));
+    std::vector<double> y = read_values(tmp.path() / (cs[i].name + ".0.out"));
+    for (double v : read_values(tmp.path() / (cs[i].name + ".1.out"))) y.push_back(v);
     ASSERT_EQ(y.size(), p.d.size()) << cs[i].name;
     ASSERT_GE(y.size(), 2000u);
-    if (cs[i].spec.rules == RuleBase::paired) EXPECT_GE(p.no_rule, 200) << cs[i].name;
+    if (cs[i].spec.rules == RuleBase::paired) {
+      EXPECT_GE(p.no_rule, 200) << cs[i].name;
+    }
     double worst = 0;
     std::size_t at = 0;
     for (std::size_t k = 0; k < y.size(); ++k) {
@@ -179,7 +199,7 @@ TEST(FuzzyliteCli, DefaultToleranceMatchesTheCompensator) {
   const std::string fuzzylite = ehs_test::find_in_path("fuzzylite");
   REQUIRE_TOOL(fuzzylite, "fuzzylite (Debian package fuzzylite)");
   ehs_test::TempDir tmp("ehs_fuzzylite");
-  for (const Case& c : cases(true)) {
+  for (const Case& c : cases()) {
     const Points p = points(c.spec);
     const ehs::FllScaling sc = ehs::fll_scaling(c.spec);
     const fs::path base = tmp.path() / c.name;

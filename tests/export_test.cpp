@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -84,22 +85,21 @@ std::vector<double> probe_points(const std::vector<double>& c, int n) {
 class Fuzzylite : public ::testing::Test {
  protected:
   // fuzzylite compares with an absolute tolerance (1e-6 by default), which snaps memberships
-  // near a vertex and drops rules firing below it; the exact semantics need 0 (export.hpp).
-  void SetUp() override {
-    saved_ = fl::fuzzylite::macheps();
-    fl::fuzzylite::setMachEps(0.0);
-  }
-  void TearDown() override { fl::fuzzylite::setMachEps(saved_); }
+  // near a vertex and drops rules firing below it; the export is made exact at that default
+  // (scaled input units, term heights: export.hpp), so the tests keep it.
+  void SetUp() override { ASSERT_EQ(fl::fuzzylite::macheps(), 1e-6); }
 
   static std::unique_ptr<fl::Engine> load(const FuzzySpec& f) {
     std::unique_ptr<fl::Engine> e(fl::FllImporter().fromString(ehs::fll_string(f)));
     std::string status;
     EXPECT_TRUE(e->isReady(&status)) << status;
+    scaling_ = ehs::fll_scaling(f);
     return e;
   }
+  /// d at e (m), de (m/s): the inputs in the file's units.
   static double eval(fl::Engine& eng, double e, double de) {
-    eng.getInputVariable("e")->setValue(e);
-    eng.getInputVariable("de")->setValue(de);
+    eng.getInputVariable("e")->setValue(scaling_.scale_e * e);
+    eng.getInputVariable("de")->setValue(scaling_.scale_de * de);
     eng.process();
     return eng.getOutputVariable("d")->getValue();
   }
@@ -122,7 +122,7 @@ class Fuzzylite : public ::testing::Test {
   }
 
  private:
-  double saved_ = 1e-6;
+  static inline ehs::FllScaling scaling_;
 };
 
 TEST_F(Fuzzylite, PairedProductHeuristicSetMatches) { expect_same(fl_heuristic()); }
@@ -168,24 +168,37 @@ TEST_F(Fuzzylite, NoRuleFiredRegionOfThePairedBaseGivesZero) {
   }
 }
 
-// Why the tests set macheps to 0: with fuzzylite's default 1e-6 tolerance, inputs within 1e-6 of
-// a vertex snap to it (documented in export.hpp for users of the FLL file).
-TEST(FuzzyliteTolerance, DefaultToleranceSnapsNearVertices) {
+// With fuzzylite's default 1e-6 tolerance, inputs in metres within 1e-6 of a vertex snap to it
+// and rules firing below 1e-6 are dropped; in the file's scaled units with its term heights
+// neither happens (export.hpp).
+TEST(FuzzyliteTolerance, DefaultToleranceNeitherSnapsNorDropsRules) {
   ASSERT_EQ(fl::fuzzylite::macheps(), 1e-6);
   const FuzzySpec f = fl_heuristic(RuleBase::grid, TNorm::min);
   std::unique_ptr<fl::Engine> eng(fl::FllImporter().fromString(ehs::fll_string(f)));
-  // 3e-7 beyond the centre of E6: fuzzylite's E7 ramp reads 0 instead of 3.1e-6.
-  const double e = 0.024 + 3e-7, de = -0.0056 + 2e-7;
-  eng->getInputVariable("e")->setValue(e);
-  eng->getInputVariable("de")->setValue(de);
-  eng->process();
-  EXPECT_GT(std::fabs(eng->getOutputVariable("d")->getValue() - f.make()(e, de)), 1e-9);
+  const ehs::FllScaling sc = ehs::fll_scaling(f);
+  // 3e-7 m beyond the centre of E6: unscaled, fuzzylite's E7 ramp would read 0 instead of 3.1e-6
+  // (and the rule firing with it, at 3.1e-6 * 0.07, would be dropped anyway).
+  for (double off : {3e-7, 1e-12, 4e-15}) {
+    const double e = 0.024 + off, de = -0.0056 + 2e-7;
+    eng->getInputVariable("e")->setValue(sc.scale_e * e);
+    eng->getInputVariable("de")->setValue(sc.scale_de * de);
+    eng->process();
+    EXPECT_NEAR(eng->getOutputVariable("d")->getValue(), f.make()(e, de), 1e-13) << off;
+  }
 }
 
 TEST(FllExport, HasTheDocumentedSettings) {
   const std::string t = ehs::fll_string(fl_heuristic(), "FL + fuzzy, heuristic");
+  // Units 2^-45 m (0.0024 * 2^45 >= 2^36 > 0.0024 * 2^44) and 2^-44 m/s (0.006), height 2^480.
+  const ehs::FllScaling sc = ehs::fll_scaling(fl_heuristic());
+  EXPECT_EQ(sc.exp_e, 45);
+  EXPECT_EQ(sc.exp_de, 44);
+  EXPECT_EQ(sc.height, std::ldexp(1.0, 480));
+  EXPECT_EQ(ehs::fll_scaling(fl_heuristic(RuleBase::paired, TNorm::min)).height, std::ldexp(1.0, 900));
   for (const char* s : {"Engine: FL_fuzzy_heuristic", "InputVariable: e", "InputVariable: de", "lock-range: false",
-                        "term: E1 Ramp -0.024 -0.12", "term: E7 Ramp 0.024 0.12", "term: E2 Triangle -0.12 -0.024 -0.0024",
+                        "e in 2^-45 m (set e = 35184372088832 * e[m])",
+                        "term: E1 Ramp -844424930131.968 -4222124650659.84 3.1217485503159922e+144",
+                        "term: E2 Triangle -4222124650659.84 -844424930131.968 -84442493013.1968 3.1217485503159922e+144",
                         "OutputVariable: d", "defuzzifier: WeightedAverage TakagiSugeno", "default: 0",
                         "lock-previous: false", "aggregation: none", "term: D1 Constant -15",
                         "conjunction: AlgebraicProduct", "activation: General",
@@ -302,7 +315,7 @@ TEST(FisExport, HasTheSectionsMfsAndRules) {
       EXPECT_EQ(sys.at("Type"), "'sugeno'");
       EXPECT_EQ(sys.at("NumInputs"), "2");
       EXPECT_EQ(sys.at("NumOutputs"), "1");
-      const std::size_t nr = rb == RuleBase::paired ? 7 : 49;
+      const std::size_t nr = rb == RuleBase::paired ? 19 : 49;
       EXPECT_EQ(sys.at("NumRules"), std::to_string(nr));
       EXPECT_EQ(f.rules.size(), nr);
       EXPECT_EQ(sys.at("AndMethod"), tn == TNorm::product ? "'prod'" : "'min'");
@@ -310,36 +323,62 @@ TEST(FisExport, HasTheSectionsMfsAndRules) {
       EXPECT_EQ(f.sections.at("Input1").at("Name"), "'e'");
       EXPECT_EQ(f.sections.at("Input2").at("Name"), "'de'");
       EXPECT_EQ(f.sections.at("Output1").at("Name"), "'d'");
+      const bool paired = rb == RuleBase::paired;
       for (const char* in : {"Input1", "Input2"}) {
         const auto& s = f.sections.at(in);
         const auto& c = std::string(in) == "Input1" ? spec.centers_e : spec.centers_de;
-        EXPECT_EQ(s.at("NumMFs"), "7");
-        EXPECT_EQ(numbers_in_brackets(s.at("Range")), (std::vector<double>{c.front(), c.back()}));
-        for (int k = 1; k <= 7; ++k) {
+        // Paired: the 7 sets and 12 indicator sets of the catch-all rules.
+        EXPECT_EQ(s.at("NumMFs"), paired ? "19" : "7");
+        // A power of ten >= 1e9 x the outer centre (Octave refuses inputs outside the range).
+        const auto range = numbers_in_brackets(s.at("Range"));
+        ASSERT_EQ(range.size(), 2u);
+        EXPECT_EQ(range[0], -range[1]);
+        EXPECT_GE(range[1], 1e9 * c.back());
+        EXPECT_LT(range[1], 1e10 * c.back());
+        for (int k = 1; k <= (paired ? 19 : 7); ++k) {
           const std::string& m = s.at("MF" + std::to_string(k));
-          const bool shoulder = k == 1 || k == 7;
-          EXPECT_NE(m.find(shoulder ? "'trapmf'" : "'trimf'"), std::string::npos) << m;
+          const bool tri = k >= 2 && k <= 6;
+          EXPECT_NE(m.find(tri ? "'trimf'" : "'trapmf'"), std::string::npos) << m;
           const auto p = numbers_in_brackets(m);
-          ASSERT_EQ(p.size(), shoulder ? 4u : 3u) << m;
-          if (k == 1) {  // flat at 1 from far below the range up to c_1, then down to c_2
-            EXPECT_LT(p[0], c.front() - 100 * (c.back() - c.front()));
-            EXPECT_EQ(p[0], p[1]);
+          ASSERT_EQ(p.size(), tri ? 3u : 4u) << m;
+          // Valid for the toolkits: a < b <= c < d (trimf a < b < c).
+          EXPECT_LT(p[0], p[1]) << m;
+          EXPECT_LE(p[1], p[2]) << m;
+          if (!tri) EXPECT_LT(p[2], p[3]) << m;
+          if (k == 1) {  // flat at 1 from the range end (foot at -DBL_MAX) up to c_1, then down to c_2
+            EXPECT_EQ(p[0], -std::numeric_limits<double>::max());
+            EXPECT_EQ(p[1], range[0]);
             EXPECT_EQ(p[2], c[0]);
             EXPECT_EQ(p[3], c[1]);
           }
           if (k == 7) {
             EXPECT_EQ(p[0], c[5]);
             EXPECT_EQ(p[1], c[6]);
-            EXPECT_GT(p[3], c.back() + 100 * (c.back() - c.front()));
-            EXPECT_EQ(p[2], p[3]);
+            EXPECT_EQ(p[2], range[1]);
+            EXPECT_EQ(p[3], std::numeric_limits<double>::max());
+          }
+          if (k >= 8 && k <= 13) {  // "c_{k-7} or less": > 0 exactly up to c_{k-7}
+            EXPECT_EQ(p[2], c[k - 8]) << m;
+            EXPECT_EQ(p[3], std::nextafter(c[k - 8], 1.0 + std::fabs(c[k - 8]) * 2)) << m;
+          }
+          if (k >= 14) {  // "c_{k-12} or more"
+            EXPECT_EQ(p[1], c[k - 13]) << m;
+            EXPECT_EQ(p[0], std::nextafter(c[k - 13], -1.0 - std::fabs(c[k - 13]) * 2)) << m;
           }
         }
       }
       const auto& out = f.sections.at("Output1");
-      EXPECT_EQ(out.at("NumMFs"), "7");
+      EXPECT_EQ(out.at("NumMFs"), paired ? "8" : "7");
       EXPECT_EQ(out.at("MF3"), "'D3':'constant',[-0.75]");
+      if (paired) EXPECT_EQ(out.at("MF8"), "'none':'constant',[0]");
       const auto range = numbers_in_brackets(out.at("Range"));
       EXPECT_EQ(range[0], -range[1]);  // MATLAB's "no rule fired" value, the mid-range, is 0
+      EXPECT_EQ(f.rules.size(), paired ? 19u : 49u);
+      if (paired) {
+        EXPECT_EQ(f.rules[7], "8 14, 8 (1) : 1");  // e <= c_1 and de >= c'_2
+        EXPECT_EQ(f.rules[8], "14 8, 8 (1) : 1");  // e >= c_2 and de <= c'_1
+        EXPECT_EQ(f.rules[18], "19 13, 8 (1) : 1");  // e >= c_7 and de <= c'_6
+      }
       for (const auto& r : f.rules) {
         int i = 0, j = 0, k = 0, w = 0, c = 0;
         ASSERT_EQ(std::sscanf(r.c_str(), "%d %d, %d (%d) : %d", &i, &j, &k, &w, &c), 5) << r;

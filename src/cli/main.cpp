@@ -45,11 +45,12 @@ std::string fmt_g(double v, int prec = 6) {
 }
 
 std::string trace_csv(const std::vector<ehs::TraceRow>& rows) {
-  std::string out = "t,x,x_d,e,de,u,v,Ps\n";
-  char buf[512];
+  std::string out = "t,x,x_d,e,de,u,v,Ps,dx,ddx,dx_d,ddx_d,dddx_d\n";
+  char buf[768];
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.t, r.x, r.x_d, r.e, r.de,
-                  r.u, r.v, r.Ps);
+    std::snprintf(buf, sizeof buf,
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.t, r.x,
+                  r.x_d, r.e, r.de, r.u, r.v, r.Ps, r.dx, r.ddx, r.dx_d, r.ddx_d, r.dddx_d);
     out += buf;
   }
   return out;
@@ -735,8 +736,18 @@ int cmd_report(const std::vector<std::string>& files, const std::string& out) {
   return 0;
 }
 
-int cmd_export(const std::string& file, const std::string& format, const std::string& out) {
+int cmd_export(const std::string& file, const std::string& format, const std::string& out,
+               const std::string& precision) {
   const ehs::ExportFormat fmt = ehs::parse_export_format(format);
+  const ehs::CPrecision prec = ehs::parse_c_precision(precision);
+  if (fmt != ehs::ExportFormat::c && prec != ehs::CPrecision::double_)
+    throw ehs::ConfigError("--precision: only the C export has variants (expected --format c)");
+  if (fmt == ehs::ExportFormat::c) {
+    if (out.empty()) throw ehs::ConfigError("--out: the C export writes two files (expected --out FOLDER)");
+    const Config c = ehs::load_config(file);
+    ehs::write_c_export(c, out, c.name.empty() ? std::filesystem::path(file).stem().string() : c.name, prec);
+    return 0;
+  }
   std::string name;
   const ehs::FuzzySpec f = ehs::load_fuzzy_for_export(file, &name);
   if (out.empty()) std::cout << ehs::export_string(f, fmt, name);
@@ -810,7 +821,7 @@ int run(int argc, char** argv) {
   std::string sim_file, trace_file;
   auto* sim = app.add_subcommand("simulate", "Simulate one config; print its metrics as JSON");
   sim->add_option("config", sim_file, "Config (or tuned result) JSON")->required();
-  sim->add_option("--trace", trace_file, "Write the trace CSV (t,x,x_d,e,de,u,v,Ps) at the controller rate");
+  sim->add_option("--trace", trace_file, "Write the trace CSV (t,x,x_d,e,de,u,v,Ps,dx,ddx,dx_d,ddx_d,dddx_d) at the controller rate");
 
   std::vector<std::string> table_files;
   auto* table = app.add_subcommand("table", "Simulate configs and print a Markdown table like the study's Table 1");
@@ -829,11 +840,14 @@ int run(int argc, char** argv) {
   auto* report = app.add_subcommand("report", "Write a report folder (Markdown, HTML, gnuplot PNG/SVG plots) of results and configs");
   report->add_option("results", report_files, "Tuned-result or config JSON files")->required();
   report->add_option("--out,-o", report_out, "Report folder")->capture_default_str();
-  std::string export_file, export_format, export_out;
-  auto* exporter = app.add_subcommand("export", "Export the tuned fuzzy compensator as fuzzylite FLL or MATLAB .fis");
+  std::string export_file, export_format, export_out, export_precision = "double";
+  auto* exporter = app.add_subcommand("export", "Export the tuned fuzzy compensator as fuzzylite FLL, MATLAB .fis or C99 code");
   exporter->add_option("result", export_file, "Tuned-result (or config) JSON")->required();
-  exporter->add_option("--format,-f", export_format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
-  exporter->add_option("--out,-o", export_out, "Output file (default: standard output)");
+  exporter->add_option("--format,-f", export_format, "fll, fis or c")->required()->check(CLI::IsMember({"fll", "fis", "c"}));
+  exporter->add_option("--out,-o", export_out, "Output file (default: standard output); for c the folder of ehs_controller.h/.c");
+  exporter->add_option("--precision", export_precision, "C compensator arithmetic: double, float, q31 or q15")
+      ->check(CLI::IsMember({"double", "float", "q31", "q15"}))
+      ->capture_default_str();
 
   BatchArgs batch_args;
   auto* batch = app.add_subcommand("batch", "Run a jobs file of tuning jobs concurrently, resumably; write a summary");
@@ -898,7 +912,7 @@ int run(int argc, char** argv) {
     if (*methods) return cmd_methods();
     if (*summary) return cmd_summary(summary_files);
     if (*report) return cmd_report(report_files, report_out);
-    if (*exporter) return cmd_export(export_file, export_format, export_out);
+    if (*exporter) return cmd_export(export_file, export_format, export_out, export_precision);
     if (*batch) return cmd_batch(batch_args);
     if (*pareto) return cmd_pareto(pareto_args);
     if (*sweep) return cmd_sweep(sweep_args);

@@ -298,13 +298,15 @@ std::string fis_string(const FuzzySpec& f, const std::string& name) {
 }
 
 std::string export_string(const FuzzySpec& f, ExportFormat fmt, const std::string& name) {
+  if (fmt == ExportFormat::c) throw ConfigError("--format c: writes two files (expected --out FOLDER)");
   return fmt == ExportFormat::fll ? fll_string(f, name) : fis_string(f, name);
 }
 
 ExportFormat parse_export_format(const std::string& s) {
   if (s == "fll") return ExportFormat::fll;
   if (s == "fis") return ExportFormat::fis;
-  throw ConfigError("--format: \"" + s + "\" is not an export format (expected \"fll\" or \"fis\")");
+  if (s == "c") return ExportFormat::c;
+  throw ConfigError("--format: \"" + s + "\" is not an export format (expected \"fll\", \"fis\" or \"c\")");
 }
 
 void write_export_file(const FuzzySpec& f, ExportFormat fmt, const std::string& path, const std::string& name) {

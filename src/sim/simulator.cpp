@@ -36,7 +36,7 @@ Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy,
   trace.clear();
   trace.reserve(spec.last_sample() + 1);
   return simulate<double>(spec, fuzzy, [&](const Sample<double>& s) {
-    trace.push_back({s.t, s.X[0], s.xd[0], s.e, s.de, s.u, s.v, s.ps});
+    trace.push_back({s.t, s.X[0], s.xd[0], s.e, s.de, s.u, s.v, s.ps, s.X[1], s.X[2], s.xd[1], s.xd[2], s.xd[3]});
   });
 }
 

@@ -52,7 +52,25 @@
 
 namespace ehs {
 
-enum class ExportFormat { fll, fis };
+enum class ExportFormat { fll, fis, c };
+
+/// Arithmetic of the exported C compensator (`--precision`; `fuzzy.precision` in a config).
+enum class CPrecision { double_, float_, q31, q15 };
+
+/// The C export: ehs_controller.h and ehs_controller.c.
+struct CExport {
+  std::string header, source;
+};
+
+/// C99 code of the tuned compensator and the complete control law of config `c` (its fuzzy
+/// section, controller, nominal model, u_max, sampling and reference), bit-identical to ehstune
+/// in double precision (see the generated header for the contract).
+CExport export_c(const Config& c, const std::string& name, CPrecision precision = CPrecision::double_);
+/// Writes DIR/ehs_controller.h and DIR/ehs_controller.c atomically (creating DIR).
+void write_c_export(const Config& c, const std::string& dir, const std::string& name,
+                    CPrecision precision = CPrecision::double_);
+/// "double" / "float" / "q31" / "q15" (ConfigError naming `--precision` otherwise).
+CPrecision parse_c_precision(const std::string& s);
 
 /// How the FLL is scaled (stated in the file): fuzzylite's inputs are scale_e * e (in units of
 /// 2^-exp_e m) and scale_de * e' (2^-exp_de m/s), powers of two that make every set width and
@@ -74,7 +92,7 @@ std::string fll_string(const FuzzySpec& f, const std::string& name = "ehstune");
 std::string fis_string(const FuzzySpec& f, const std::string& name = "ehstune");
 std::string export_string(const FuzzySpec& f, ExportFormat fmt, const std::string& name = "ehstune");
 
-/// "fll" / "fis" (ConfigError otherwise, naming the option `--format`).
+/// "fll" / "fis" / "c" (ConfigError otherwise, naming the option `--format`).
 ExportFormat parse_export_format(const std::string& s);
 
 /// Writes the export to `path` atomically (OutputError on failure).

@@ -147,9 +147,12 @@ Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&&
   return acc.finish();
 }
 
-/// One row of a trace at the controller rate.
+/// One row of a trace at the controller rate. After the first eight (t, x, x_d, e, de, u, v, Ps):
+/// the rest of what the controller read at t_k, x' and x'' of the plant and x_d', x_d'' and the jerk x_d^(3)
+/// (so a controller can be replayed sample by sample, e.g. the exported C code).
 struct TraceRow {
   double t, x, x_d, e, de, u, v, Ps;
+  double dx = 0, ddx = 0, dx_d = 0, ddx_d = 0, dddx_d = 0;
 };
 
 /// double-precision entry points (compiled once in src/sim/simulator.cpp).

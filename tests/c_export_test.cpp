@@ -1,0 +1,194 @@
+// `ehstune export TUNED --format c`: the generated C99 compiles with strict flags and computes
+// bit for bit what ehstune computes: the compensator on >= 10^4 points and the control law on
+// every controller sample of a `simulate --trace` replay (FL and SM, paired and grid).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+#include "ehs/config/config.hpp"
+#include "ehs/report/export.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ehs_test::run_cli;
+using ehs_test::run_program;
+
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
+}
+
+const char* kCFlags[] = {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffp-contract=off", "-O2"};
+
+/// A replay program: "comp" reads "e de" lines and prints d; "step" reads a trace CSV and prints,
+/// per sample, e de d u u_sat and the reference at t_k, all as hex floats (exact).
+const char* kHarness = R"(#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "ehs_controller.h"
+
+int main(int argc, char **argv) {
+  char line[2048];
+  unsigned long k = 0;
+  if (argc < 2) return 2;
+  if (strcmp(argv[1], "comp") == 0) {
+    double e, de;
+    while (scanf("%lf %lf", &e, &de) == 2) printf("%a\n", ehs_compensator(e, de));
+    return 0;
+  }
+  if (!fgets(line, sizeof line, stdin)) return 3; /* header */
+  while (fgets(line, sizeof line, stdin)) {
+    double v[13], xd[4];
+    ehs_controller_input in;
+    ehs_controller_output out;
+    char *p = line;
+    int i;
+    for (i = 0; i < 13; ++i) {
+      v[i] = strtod(p, &p);
+      if (*p == ',') ++p;
+    }
+    /* t,x,x_d,e,de,u,v,Ps,dx,ddx,dx_d,ddx_d,dddx_d */
+    in.x = v[1];
+    in.dx = v[8];
+    in.ddx = v[9];
+    in.xd[0] = v[2];
+    in.xd[1] = v[10];
+    in.xd[2] = v[11];
+    in.xd[3] = v[12];
+    ehs_controller_step(&in, &out);
+    ehs_reference(ehs_sample_time(k), xd);
+    printf("%a %a %a %a %a %a %a %a %a %a\n", out.e, out.de, out.d, out.u, out.u_sat, ehs_sample_time(k), xd[0],
+           xd[1], xd[2], xd[3]);
+    ++k;
+  }
+  return 0;
+}
+)";
+
+std::vector<std::vector<double>> read_rows(const std::string& text, bool csv) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  bool first = csv;
+  while (std::getline(in, line)) {
+    if (first) {
+      first = false;
+      continue;
+    }
+    if (csv) std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ls(line);
+    std::vector<double> r;
+    std::string w;
+    while (ls >> w) r.push_back(std::strtod(w.c_str(), nullptr));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+class CExport : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
+  const std::string cc = ehs_test::find_in_path("cc");
+  if (cc.empty()) {
+    if (in_ci()) FAIL() << "no C compiler (cc) in PATH, and CI is set";
+    GTEST_SKIP() << "no C compiler (cc) in PATH";
+  }
+  const std::string result = std::string(EHS_SOURCE_DIR) + "/results/paper/" + GetParam() + ".json";
+  ehs_test::TempDir tmp("ehs_c_export");
+  const fs::path work = tmp.subdir("work");
+  const ehs_test::Cli ex = run_cli({"export", result, "--format", "c", "--out", "gen"}, work);
+  ASSERT_EQ(ex.exit_code, 0) << ex.err;
+  ehs_test::spit(work / "gen" / "harness.c", kHarness);
+  std::vector<std::string> args(std::begin(kCFlags), std::end(kCFlags));
+  for (const char* a : {"-Igen", "gen/ehs_controller.c", "gen/harness.c", "-lm", "-o", "replay"}) args.push_back(a);
+  const ehs_test::Cli build = run_program(cc, args, work);
+  ASSERT_EQ(build.exit_code, 0) << build.err << build.out;
+  EXPECT_EQ(build.err, "") << "warnings";
+
+  // The compensator on a grid of >= 10^4 points inside and far outside the sets, every centre and
+  // the doubles next to it.
+  const ehs::FuzzySpec f = ehs::load_fuzzy_for_export(result);
+  const auto comp = f.make();
+  auto axis = [](const std::vector<double>& c) {
+    const double span = c.back() - c.front();
+    std::vector<double> x;
+    for (int i = 0; i < 90; ++i) x.push_back(c.front() - 0.7 * span + 2.4 * span * i / 89);
+    for (double v : c)
+      for (double w : {v, std::nextafter(v, 1e300), std::nextafter(v, -1e300), v + 1e-9 * span}) x.push_back(w);
+    for (double k : {1e3, -1e3, 1e9, -1e9}) x.push_back(k * span);
+    return x;
+  };
+  std::string pts;
+  std::vector<std::pair<double, double>> in;
+  char buf[96];
+  for (double e : axis(f.centers_e))
+    for (double de : axis(f.centers_de)) {
+      std::snprintf(buf, sizeof buf, "%a %a\n", e, de);
+      pts += buf;
+      in.emplace_back(e, de);
+    }
+  ASSERT_GE(in.size(), 10000u);
+  ehs_test::spit(work / "points.txt", pts);
+  const ehs_test::Cli rc = run_program("/bin/sh", {"-c", "./replay comp < points.txt"}, work);
+  ASSERT_EQ(rc.exit_code, 0) << rc.err;
+  const auto d = read_rows(rc.out, false);
+  ASSERT_EQ(d.size(), in.size());
+  int differ = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const double want = comp(in[i].first, in[i].second);
+    if (d[i][0] != want && ++differ <= 5)
+      ADD_FAILURE() << "compensator at e=" << in[i].first << " de=" << in[i].second << ": C " << d[i][0]
+                    << ", ehstune " << want;
+  }
+  EXPECT_EQ(differ, 0);
+
+  // The control law on every sample of the closed loop ehstune simulates.
+  const ehs_test::Cli sim = run_cli({"simulate", result, "--trace", "trace.csv"}, work);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const ehs_test::Cli rs = run_program("/bin/sh", {"-c", "./replay step < trace.csv"}, work);
+  ASSERT_EQ(rs.exit_code, 0) << rs.err;
+  const auto trace = read_rows(ehs_test::slurp(work / "trace.csv"), true);
+  const auto c = read_rows(rs.out, false);
+  ASSERT_EQ(c.size(), trace.size());
+  ASSERT_GT(trace.size(), 1000u);
+  const ehs::Config cfg = ehs::load_config(result);
+  const double umax = cfg.spec.plant.u_max;
+  differ = 0;
+  int saturated = 0;
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const auto& t = trace[k];
+    const auto& r = c[k];
+    ASSERT_EQ(t.size(), 13u);
+    ASSERT_EQ(r.size(), 10u);
+    const double want_d = comp(t[3], t[4]);
+    const bool same = r[0] == t[3] && r[1] == t[4] && r[2] == want_d && r[3] == t[5] &&
+                      r[4] == std::clamp(t[5], -umax, umax) && r[5] == t[0] && r[6] == t[2] && r[7] == t[10] &&
+                      r[8] == t[11] && r[9] == t[12];
+    saturated += std::fabs(t[5]) > umax;
+    if (!same && ++differ <= 5)
+      ADD_FAILURE() << "sample " << k << " t=" << t[0] << ": C u=" << r[3] << " e=" << r[0] << " de=" << r[1]
+                    << " x_d=" << r[6] << ", ehstune u=" << t[5] << " e=" << t[3] << " de=" << t[4] << " x_d=" << t[2];
+  }
+  EXPECT_EQ(differ, 0) << "of " << trace.size() << " samples";
+  std::printf("[ c export ] %s: %zu compensator points, %zu controller samples (%d saturated), all bit-identical\n",
+              GetParam(), in.size(), trace.size(), saturated);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tuned, CExport,
+                         ::testing::Values("fl_equal.cobyla", "fl_equal_grid.cobyla", "sm_sat_equal.cobyla",
+                                           "sm_sat_equal_grid.cobyla"),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           std::replace(s.begin(), s.end(), '.', '_');
+                           return s;
+                         });
+
+}  // namespace

@@ -24,4 +24,5 @@ cmake --build build-asan -j"$jobs"
 # checks (stack use after return, init order) cost little here.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-ctest --test-dir build-asan --output-on-failure -j"$jobs" "$@"
+# OctaveFis runs an external program (Octave) for ~2 CPU minutes; the sanitizers add nothing there.
+ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^OctaveFis[.]' "$@"

@@ -182,6 +182,23 @@ TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
               GetParam(), in.size(), trace.size(), saturated);
 }
 
+// Bad use of --format c: one stderr line, exit 2, nothing written.
+TEST(CExportCli, NeedsAFolderAndAFuzzySection) {
+  ehs_test::TempDir tmp("ehs_c_export_cli");
+  const fs::path work = tmp.subdir("work");
+  const std::string result = std::string(EHS_SOURCE_DIR) + "/results/paper/fl_equal.cobyla.json";
+  const ehs_test::Cli a = run_cli({"export", result, "--format", "c"}, work);
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_EQ(a.err, "ehstune: error: --out: the C export writes two files (expected --out FOLDER)\n");
+  EXPECT_EQ(a.out, "");
+  const std::string no_fuzzy = std::string(EHS_SOURCE_DIR) + "/configs/paper/fl.json";
+  const ehs_test::Cli b = run_cli({"export", no_fuzzy, "--format", "c", "--out", "gen"}, work);
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("/fuzzy: is null (expected a fuzzy section to export)"), std::string::npos) << b.err;
+  EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  EXPECT_FALSE(fs::exists(work / "gen"));
+}
+
 INSTANTIATE_TEST_SUITE_P(Tuned, CExport,
                          ::testing::Values("fl_equal.cobyla", "fl_equal_grid.cobyla", "sm_sat_equal.cobyla",
                                            "sm_sat_equal_grid.cobyla"),

@@ -344,7 +344,9 @@ TEST(FisExport, HasTheSectionsMfsAndRules) {
           // Valid for the toolkits: a < b <= c < d (trimf a < b < c).
           EXPECT_LT(p[0], p[1]) << m;
           EXPECT_LE(p[1], p[2]) << m;
-          if (!tri) EXPECT_LT(p[2], p[3]) << m;
+          if (!tri) {
+            EXPECT_LT(p[2], p[3]) << m;
+          }
           if (k == 1) {  // flat at 1 from the range end (foot at -DBL_MAX) up to c_1, then down to c_2
             EXPECT_EQ(p[0], -std::numeric_limits<double>::max());
             EXPECT_EQ(p[1], range[0]);
@@ -370,7 +372,9 @@ TEST(FisExport, HasTheSectionsMfsAndRules) {
       const auto& out = f.sections.at("Output1");
       EXPECT_EQ(out.at("NumMFs"), paired ? "8" : "7");
       EXPECT_EQ(out.at("MF3"), "'D3':'constant',[-0.75]");
-      if (paired) EXPECT_EQ(out.at("MF8"), "'none':'constant',[0]");
+      if (paired) {
+        EXPECT_EQ(out.at("MF8"), "'none':'constant',[0]");
+      }
       const auto range = numbers_in_brackets(out.at("Range"));
       EXPECT_EQ(range[0], -range[1]);  // MATLAB's "no rule fired" value, the mid-range, is 0
       EXPECT_EQ(f.rules.size(), paired ? 19u : 49u);

@@ -736,16 +736,12 @@ int cmd_report(const std::vector<std::string>& files, const std::string& out) {
   return 0;
 }
 
-int cmd_export(const std::string& file, const std::string& format, const std::string& out,
-               const std::string& precision) {
+int cmd_export(const std::string& file, const std::string& format, const std::string& out) {
   const ehs::ExportFormat fmt = ehs::parse_export_format(format);
-  const ehs::CPrecision prec = ehs::parse_c_precision(precision);
-  if (fmt != ehs::ExportFormat::c && prec != ehs::CPrecision::double_)
-    throw ehs::ConfigError("--precision: only the C export has variants (expected --format c)");
   if (fmt == ehs::ExportFormat::c) {
     if (out.empty()) throw ehs::ConfigError("--out: the C export writes two files (expected --out FOLDER)");
     const Config c = ehs::load_config(file);
-    ehs::write_c_export(c, out, c.name.empty() ? std::filesystem::path(file).stem().string() : c.name, prec);
+    ehs::write_c_export(c, out, c.name.empty() ? std::filesystem::path(file).stem().string() : c.name);
     return 0;
   }
   std::string name;
@@ -840,14 +836,11 @@ int run(int argc, char** argv) {
   auto* report = app.add_subcommand("report", "Write a report folder (Markdown, HTML, gnuplot PNG/SVG plots) of results and configs");
   report->add_option("results", report_files, "Tuned-result or config JSON files")->required();
   report->add_option("--out,-o", report_out, "Report folder")->capture_default_str();
-  std::string export_file, export_format, export_out, export_precision = "double";
+  std::string export_file, export_format, export_out;
   auto* exporter = app.add_subcommand("export", "Export the tuned fuzzy compensator as fuzzylite FLL, MATLAB .fis or C99 code");
   exporter->add_option("result", export_file, "Tuned-result (or config) JSON")->required();
   exporter->add_option("--format,-f", export_format, "fll, fis or c")->required()->check(CLI::IsMember({"fll", "fis", "c"}));
   exporter->add_option("--out,-o", export_out, "Output file (default: standard output); for c the folder of ehs_controller.h/.c");
-  exporter->add_option("--precision", export_precision, "C compensator arithmetic: double, float, q31 or q15")
-      ->check(CLI::IsMember({"double", "float", "q31", "q15"}))
-      ->capture_default_str();
 
   BatchArgs batch_args;
   auto* batch = app.add_subcommand("batch", "Run a jobs file of tuning jobs concurrently, resumably; write a summary");
@@ -912,7 +905,7 @@ int run(int argc, char** argv) {
     if (*methods) return cmd_methods();
     if (*summary) return cmd_summary(summary_files);
     if (*report) return cmd_report(report_files, report_out);
-    if (*exporter) return cmd_export(export_file, export_format, export_out, export_precision);
+    if (*exporter) return cmd_export(export_file, export_format, export_out);
     if (*batch) return cmd_batch(batch_args);
     if (*pareto) return cmd_pareto(pareto_args);
     if (*sweep) return cmd_sweep(sweep_args);

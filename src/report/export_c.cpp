@@ -42,15 +42,7 @@ std::string constant(const char* name, double v) {
 
 }  // namespace
 
-CPrecision parse_c_precision(const std::string& s) {
-  if (s == "double") return CPrecision::double_;
-  if (s == "float") return CPrecision::float_;
-  if (s == "q31") return CPrecision::q31;
-  if (s == "q15") return CPrecision::q15;
-  throw ConfigError("--precision: \"" + s + "\" is not a precision (expected \"double\", \"float\", \"q31\" or \"q15\")");
-}
-
-CExport export_c(const Config& c, const std::string& name, CPrecision precision) {
+CExport export_c(const Config& c, const std::string& name) {
   if (!c.fuzzy) throw ConfigError(c.file + ": /fuzzy: is null (expected a fuzzy section to export)");
   const FuzzySpec& f = *c.fuzzy;
   (void)fll_scaling(f);  // validates the section like the other formats
@@ -118,7 +110,6 @@ CExport export_c(const Config& c, const std::string& name, CPrecision precision)
       << table("double", "ehs_ce", f.centers_e) << table("double", "ehs_cde", f.centers_de)
       << (paired ? "/* D_r, one per rule */\n" : "/* D[i][j], row-major, row i over the sets of e */\n")
       << table("double", "ehs_out", out) << "\n";
-  (void)precision;
   src << R"(typedef struct {
   int lo, count;
   double mu_lo, mu_hi;
@@ -248,13 +239,19 @@ void ehs_reference(double t, double xd[4]) {
   return x;
 }
 
-void write_c_export(const Config& c, const std::string& dir, const std::string& name, CPrecision precision) {
-  const CExport x = export_c(c, name, precision);
+void write_c_export(const Config& c, const std::string& dir, const std::string& name) {
+  const CExport x = export_c(c, name);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw OutputError(dir + ": cannot create the folder (" + ec.message() + ")");
-  write_file_atomic((std::filesystem::path(dir) / "ehs_controller.h").string(), x.header);
-  write_file_atomic((std::filesystem::path(dir) / "ehs_controller.c").string(), x.source);
+  const auto h = std::filesystem::path(dir) / "ehs_controller.h";
+  write_file_atomic(h.string(), x.header);
+  try {
+    write_file_atomic((std::filesystem::path(dir) / "ehs_controller.c").string(), x.source);
+  } catch (...) {
+    std::filesystem::remove(h, ec);  // not half a pair
+    throw;
+  }
 }
 
 }  // namespace ehs

@@ -54,9 +54,6 @@ namespace ehs {
 
 enum class ExportFormat { fll, fis, c };
 
-/// Arithmetic of the exported C compensator (`--precision`; `fuzzy.precision` in a config).
-enum class CPrecision { double_, float_, q31, q15 };
-
 /// The C export: ehs_controller.h and ehs_controller.c.
 struct CExport {
   std::string header, source;
@@ -65,12 +62,9 @@ struct CExport {
 /// C99 code of the tuned compensator and the complete control law of config `c` (its fuzzy
 /// section, controller, nominal model, u_max, sampling and reference), bit-identical to ehstune
 /// in double precision (see the generated header for the contract).
-CExport export_c(const Config& c, const std::string& name, CPrecision precision = CPrecision::double_);
+CExport export_c(const Config& c, const std::string& name);
 /// Writes DIR/ehs_controller.h and DIR/ehs_controller.c atomically (creating DIR).
-void write_c_export(const Config& c, const std::string& dir, const std::string& name,
-                    CPrecision precision = CPrecision::double_);
-/// "double" / "float" / "q31" / "q15" (ConfigError naming `--precision` otherwise).
-CPrecision parse_c_precision(const std::string& s);
+void write_c_export(const Config& c, const std::string& dir, const std::string& name);
 
 /// How the FLL is scaled (stated in the file): fuzzylite's inputs are scale_e * e (in units of
 /// 2^-exp_e m) and scale_de * e' (2^-exp_de m/s), powers of two that make every set width and

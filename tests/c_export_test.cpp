@@ -101,9 +101,35 @@ TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
     if (in_ci()) FAIL() << "no C compiler (cc) in PATH, and CI is set";
     GTEST_SKIP() << "no C compiler (cc) in PATH";
   }
-  const std::string result = std::string(EHS_SOURCE_DIR) + "/results/paper/" + GetParam() + ".json";
+  // "RESULT[+sign][+min][+gains][+table]": a committed tuned result, or its config changed to
+  // reach the other branches of the generated code (sgn switching, min t-norm, explicit FL gains,
+  // a grid table of its own, an offset reference).
+  const std::string param = GetParam();
+  const std::string stem = param.substr(0, param.find('+'));
+  std::string result = std::string(EHS_SOURCE_DIR) + "/results/paper/" + stem + ".json";
   ehs_test::TempDir tmp("ehs_c_export");
   const fs::path work = tmp.subdir("work");
+  if (stem != param) {
+    nlohmann::json cfg = ehs_test::read_json(result).at("config");
+    if (param.find("+sign") != std::string::npos) cfg["controller"]["switching"] = "sign";
+    if (param.find("+min") != std::string::npos) cfg["fuzzy"]["tnorm"] = "min";
+    if (param.find("+gains") != std::string::npos) {
+      cfg["controller"]["gains"] = {{"k0", 250.0}, {"k1", 120.0}, {"k2", 20.0}};
+      cfg["trajectory"]["offset"] = 0.01;
+    }
+    if (param.find("+table") != std::string::npos) {
+      const auto d = cfg["fuzzy"]["outputs"].get<std::vector<double>>();
+      nlohmann::json t = nlohmann::json::array();
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        nlohmann::json row = nlohmann::json::array();
+        for (std::size_t j = 0; j < d.size(); ++j) row.push_back(0.5 * (d[i] + d[j]) + 0.1 * std::sin(1.0 + i + 3.0 * j));
+        t.push_back(row);
+      }
+      cfg["fuzzy"]["outputs"] = t;
+    }
+    result = (work / "variant.json").string();
+    ehs_test::spit(result, cfg.dump(2));
+  }
   const ehs_test::Cli ex = run_cli({"export", result, "--format", "c", "--out", "gen"}, work);
   ASSERT_EQ(ex.exit_code, 0) << ex.err;
   ehs_test::spit(work / "gen" / "harness.c", kHarness);
@@ -116,6 +142,9 @@ TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
   // The compensator on a grid of >= 10^4 points inside and far outside the sets, every centre and
   // the doubles next to it.
   const ehs::FuzzySpec f = ehs::load_fuzzy_for_export(result);
+  if (param.find("+table") != std::string::npos) {
+    ASSERT_TRUE(f.table);
+  }
   const auto comp = f.make();
   auto axis = [](const std::vector<double>& c) {
     const double span = c.back() - c.front();
@@ -152,7 +181,7 @@ TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
 
   // The control law on every sample of the closed loop ehstune simulates.
   const ehs_test::Cli sim = run_cli({"simulate", result, "--trace", "trace.csv"}, work);
-  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  ASSERT_TRUE(sim.exit_code == 0 || (stem != param && sim.exit_code == 1)) << sim.err;  // a variant may diverge
   const ehs_test::Cli rs = run_program("/bin/sh", {"-c", "./replay step < trace.csv"}, work);
   ASSERT_EQ(rs.exit_code, 0) << rs.err;
   const auto trace = read_rows(ehs_test::slurp(work / "trace.csv"), true);
@@ -201,10 +230,12 @@ TEST(CExportCli, NeedsAFolderAndAFuzzySection) {
 
 INSTANTIATE_TEST_SUITE_P(Tuned, CExport,
                          ::testing::Values("fl_equal.cobyla", "fl_equal_grid.cobyla", "sm_sat_equal.cobyla",
-                                           "sm_sat_equal_grid.cobyla"),
+                                           "sm_sat_equal_grid.cobyla", "sm_sat_equal.cobyla+sign+min",
+                                           "fl_equal_grid.cobyla+gains+table+min"),
                          [](const auto& info) {
                            std::string s = info.param;
                            std::replace(s.begin(), s.end(), '.', '_');
+                           std::replace(s.begin(), s.end(), '+', '_');
                            return s;
                          });
 

@@ -177,9 +177,10 @@ double ehs_compensator(double e, double de) {
         << constant("EHS_K0", k[0]) << constant("EHS_K1", k[1]) << constant("EHS_K2", k[2]);
   } else {
     const double lam = s.controller.lambda;
-    src << "/* Sliding mode: 2*lambda, lambda^2, K, phi. */\n"
+    const bool sat = s.controller.switching == Switching::sat;
+    src << "/* Sliding mode: 2*lambda, lambda^2, K" << (sat ? ", phi (sat switching). */\n" : " (sgn switching). */\n")
         << constant("EHS_TWO_LAMBDA", 2.0 * lam) << constant("EHS_LAMBDA2", lam * lam)
-        << constant("EHS_K", s.controller.K) << constant("EHS_PHI", s.controller.phi);
+        << constant("EHS_K", s.controller.K) << (sat ? constant("EHS_PHI", s.controller.phi) : "");
   }
   const Trajectory& tr = s.trajectory;
   src << "/* Reference x_d(t) = offset + A*sin(omega*t). */\n"

@@ -141,7 +141,8 @@ void fll_input(std::ostream& os, const std::string& var, const std::string& pref
 /// the loop can produce; the shoulders are flat out to it and beyond (see fis_input).
 double fis_range(const std::vector<double>& c) {
   const double m = std::max(std::fabs(c.front()), std::fabs(c.back()));
-  return std::pow(10.0, std::ceil(std::log10(kFisRangeFactor * m)));
+  // Capped at 1e300 (centres beyond 1e291 m are not a servo's), so the range stays finite.
+  return std::min(1e300, std::pow(10.0, std::ceil(std::log10(kFisRangeFactor * m))));
 }
 
 /// trapmf text [a b c d] (a < b <= c < d, as the toolkits require).

@@ -76,11 +76,9 @@ CExport export_c(const Config& c, const std::string& name) {
     << " * -ffast-math) and ehs_controller_step returns bit for bit what `ehstune simulate` computes. */\n"
     << "#ifndef EHS_CONTROLLER_H\n#define EHS_CONTROLLER_H\n\n"
     << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "#define EHS_CONTROLLER_RATE_HZ %.17g\n", s.sim.controller_rate_hz);
-  h << buf;
-  std::snprintf(buf, sizeof buf, "#define EHS_U_MAX_V %.17g\n\n", s.plant.u_max);
-  h << buf;
+  // Double literals (never integers: 1/EHS_CONTROLLER_RATE_HZ must not be an integer division).
+  h << "#define EHS_CONTROLLER_RATE_HZ (" << hex_c(s.sim.controller_rate_hz) << ")\n"
+    << "#define EHS_U_MAX_V (" << hex_c(s.plant.u_max) << ")\n\n";
   h << "/** What the controller reads at sample k. */\n"
     << "typedef struct {\n"
     << "  double x, dx, ddx; /**< measured plant state x (m), x' (m/s), x'' (m/s^2) */\n"

@@ -235,7 +235,15 @@ FllScaling fll_scaling(const FuzzySpec& f) {
   s.scale_e = std::ldexp(1.0, s.exp_e);
   s.scale_de = std::ldexp(1.0, s.exp_de);
   // Product: activations up to 2^960; min: up to 2^900 (room for |D| and the scaled widths).
-  s.height = std::ldexp(1.0, f.tnorm == TNorm::product ? 480 : 900);
+  const int h = f.tnorm == TNorm::product ? 480 : 900;
+  s.height = std::ldexp(1.0, h);
+  // fuzzylite computes height*(x - a) and sums activation*D: both must stay finite.
+  const double we = s.scale_e * (f.centers_e.back() - f.centers_e.front());
+  const double wd = s.scale_de * (f.centers_de.back() - f.centers_de.front());
+  const int act = f.tnorm == TNorm::product ? 2 * h : h;
+  if (std::log2(std::max(we, wd)) + h > 1000 || std::log2(output_bound(f)) + act + 4 > 1020)
+    throw ConfigError("fuzzy: sets or outputs too spread for an exact FLL (expected centre spans and outputs "
+                      "within ~1e30 of the narrowest set width)");
   return s;
 }
 

@@ -75,6 +75,8 @@ struct FllScaling {
   double scale_e = 1, scale_de = 1;
   double height = 1;
 };
+/// ConfigError when the scaled spans or outputs would overflow fuzzylite's arithmetic (sets
+/// spread over ~30 orders of magnitude: no tuned set is).
 FllScaling fll_scaling(const FuzzySpec& f);
 
 /// fuzzylite FLL text.

@@ -8,6 +8,8 @@ pkgs=(cmake g++ make pkg-config
       libcli11-dev gnuplot-nox)
 if [ "${1:-}" != "--main" ]; then
   pkgs+=(libgtest-dev libgmock-dev libbenchmark-dev libfuzzylite-dev
+         fuzzylite                            # the CLI the FLL export is tested with
+         octave octave-fuzzy-logic-toolkit    # readfis + evalfis of the .fis export (tests)
          chromium                     # scripts/check-report.sh: the report page in headless Chromium
          libopenmpi-dev openmpi-bin)  # MPI: only for the optional -DEHS_WITH_MPI=ON build and its test
 fi

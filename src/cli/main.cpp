@@ -48,11 +48,12 @@ std::string fmt_g(double v, int prec = 6) {
 }
 
 std::string trace_csv(const std::vector<ehs::TraceRow>& rows) {
-  std::string out = "t,x,x_d,e,de,u,v,Ps\n";
-  char buf[512];
+  std::string out = "t,x,x_d,e,de,u,v,Ps,dx,ddx,dx_d,ddx_d,dddx_d\n";
+  char buf[768];
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.t, r.x, r.x_d, r.e, r.de,
-                  r.u, r.v, r.Ps);
+    std::snprintf(buf, sizeof buf,
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.t, r.x,
+                  r.x_d, r.e, r.de, r.u, r.v, r.Ps, r.dx, r.ddx, r.dx_d, r.ddx_d, r.dddx_d);
     out += buf;
   }
   return out;
@@ -804,6 +805,12 @@ int cmd_report(const std::vector<std::string>& files, const std::string& out, co
 
 int cmd_export(const std::string& file, const std::string& format, const std::string& out) {
   const ehs::ExportFormat fmt = ehs::parse_export_format(format);
+  if (fmt == ehs::ExportFormat::c) {
+    if (out.empty()) throw ehs::ConfigError("--out: the C export writes two files (expected --out FOLDER)");
+    const Config c = ehs::load_config(file);
+    ehs::write_c_export(c, out, c.name.empty() ? std::filesystem::path(file).stem().string() : c.name);
+    return 0;
+  }
   std::string name;
   if (!out.empty()) ehs::check_output_file(out, "--out");
   const ehs::FuzzySpec f = ehs::load_fuzzy_for_export(file, &name);
@@ -878,7 +885,7 @@ int run(int argc, char** argv) {
   std::string sim_file, trace_file;
   auto* sim = app.add_subcommand("simulate", "Simulate one config; print its metrics as JSON");
   sim->add_option("config", sim_file, "Config (or tuned result) JSON")->required();
-  sim->add_option("--trace", trace_file, "Write the trace CSV (t,x,x_d,e,de,u,v,Ps) at the controller rate");
+  sim->add_option("--trace", trace_file, "Write the trace CSV (t,x,x_d,e,de,u,v,Ps,dx,ddx,dx_d,ddx_d,dddx_d) at the controller rate");
 
   std::vector<std::string> table_files;
   auto* table = app.add_subcommand("table", "Simulate configs and print a Markdown table like the study's Table 1");
@@ -901,10 +908,10 @@ int run(int argc, char** argv) {
   report->add_flag("--svg", report_opt.svg, "Also write every plot as SVG");
   report->add_flag("--gnuplot", report_opt.gnuplot, "Keep report.gp and its .dat files (gnuplot report.gp re-renders the plots)");
   std::string export_file, export_format, export_out;
-  auto* exporter = app.add_subcommand("export", "Export the tuned fuzzy compensator as fuzzylite FLL or MATLAB .fis");
+  auto* exporter = app.add_subcommand("export", "Export the tuned fuzzy compensator as fuzzylite FLL, MATLAB .fis or C99 code");
   exporter->add_option("result", export_file, "Tuned-result (or config) JSON")->required();
-  exporter->add_option("--format,-f", export_format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
-  exporter->add_option("--out,-o", export_out, "Output file (default: standard output)");
+  exporter->add_option("--format,-f", export_format, "fll, fis or c")->required()->check(CLI::IsMember({"fll", "fis", "c"}));
+  exporter->add_option("--out,-o", export_out, "Output file (default: standard output); for c the folder of ehs_controller.h/.c");
 
   BatchArgs batch_args;
   auto* batch = app.add_subcommand("batch", "Run a jobs file of tuning jobs concurrently, resumably; write a summary");

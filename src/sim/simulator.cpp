@@ -47,8 +47,9 @@ Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy,
   bool finite = true;
   return simulate<double>(spec, fuzzy, [&](const Sample<double>& s) {
     if (!finite) return;
-    const TraceRow r{s.t, s.X[0], s.xd[0], s.e, s.de, s.u, s.v, s.ps};
-    for (const double v : {r.t, r.x, r.x_d, r.e, r.de, r.u, r.v, r.Ps}) finite = finite && std::isfinite(v);
+    const TraceRow r{s.t, s.X[0], s.xd[0], s.e, s.de, s.u, s.v, s.ps, s.X[1], s.X[2], s.xd[1], s.xd[2], s.xd[3]};
+    for (const double v : {r.t, r.x, r.x_d, r.e, r.de, r.u, r.v, r.Ps, r.dx, r.ddx, r.dx_d, r.ddx_d, r.dddx_d})
+      finite = finite && std::isfinite(v);
     if (finite) trace.push_back(r);
   });
 }

@@ -230,6 +230,11 @@ int cmd_tune(const TuneArgs& a) {
     ehs::write_report({out}, a.report);
     std::fprintf(stderr, "report: %s/report.md, %s/report.html\n", a.report.c_str(), a.report.c_str());
   }
+  if (const std::string why = ehs::infeasibility(doc); !why.empty()) {
+    std::fprintf(stderr, "ehstune: error: %s: /tuning/constraints: %s; %s is written with \"feasible\": false\n",
+                 a.config.c_str(), why.c_str(), out.c_str());
+    return 1;
+  }
   if (doc["tuned"]["all_diverged"].get<bool>()) {
     std::fprintf(stderr, "ehstune: error: %s: every scenario of the tuned point diverged\n", a.config.c_str());
     return 1;

@@ -22,6 +22,15 @@ const char* name_of(ControllerType t) { return t == ControllerType::fl ? "fl" : 
 const char* name_of(Switching s) { return s == Switching::sign ? "sign" : "sat"; }
 const char* name_of(RuleBase r) { return r == RuleBase::paired ? "paired" : "grid"; }
 const char* name_of(TNorm t) { return t == TNorm::product ? "product" : "min"; }
+const char* name_of(ReplicaAggregate a) {
+  switch (a) {
+    case ReplicaAggregate::median: return "median";
+    case ReplicaAggregate::mean: return "mean";
+    case ReplicaAggregate::max: return "max";
+  }
+  return "median";
+}
+
 const char* name_of(FluctuationProfile p) {
   switch (p) {
     case FluctuationProfile::none: return "none";
@@ -318,7 +327,56 @@ static ControllerParams parse_controller(JsonReader r) {
   return c;
 }
 
-static TuningSpec parse_tuning(JsonReader r) {
+/// One limit of tuning.constraints: a number > 0, "reference", "start", or {"reference": F} /
+/// {"start": F} with a factor F > 0.
+static ConstraintLimit parse_limit(JsonReader& r, const std::string& key, const char* unit, bool has_reference) {
+  ConstraintLimit l;
+  if (!r.has_value(key)) {
+    r.accept(key);
+    return l;
+  }
+  const std::string expected = std::string("expected a number > 0 in ") + unit +
+                               ", \"reference\", \"start\", or {\"reference\": F} / {\"start\": F} with F > 0";
+  const nlohmann::json& v = r.raw(key);
+  auto basis_of = [&](const std::string& s, const std::string& at) {
+    if (s == "reference") {
+      if (!has_reference)
+        throw ConfigError(r.file() + ": " + at + ": is \"reference\" but the config has no reference section (expected a "
+                          "number, \"start\", or a reference section)");
+      return ConstraintLimit::Basis::reference;
+    }
+    if (s == "start") return ConstraintLimit::Basis::start;
+    throw ConfigError(r.file() + ": " + at + ": is \"" + one_line(s) + "\" (" + expected + ")");
+  };
+  if (v.is_number()) {
+    l.basis = ConstraintLimit::Basis::value;
+    l.value = r.number(key, 0.0, JsonReader::positive());
+  } else if (v.is_string()) {
+    l.basis = basis_of(v.get<std::string>(), r.child_path(key));
+    l.value = 1.0;
+  } else if (v.is_object() && v.size() == 1) {
+    JsonReader o = r.object(key);
+    const std::string b = v.begin().key();
+    l.basis = basis_of(b, r.child_path(key));
+    l.value = o.number(b, 1.0, JsonReader::positive());
+    o.finish();
+  } else {
+    r.fail(key, "is " + json_type_name(v) + " (" + expected + ")");
+  }
+  return l;
+}
+
+static nlohmann::json limit_json(const ConstraintLimit& l) {
+  switch (l.basis) {
+    case ConstraintLimit::Basis::value: return l.value;
+    case ConstraintLimit::Basis::reference: return l.value == 1.0 ? nlohmann::json("reference") : nlohmann::json{{"reference", l.value}};
+    case ConstraintLimit::Basis::start: return l.value == 1.0 ? nlohmann::json("start") : nlohmann::json{{"start", l.value}};
+    case ConstraintLimit::Basis::none: break;
+  }
+  return nullptr;
+}
+
+static TuningSpec parse_tuning(JsonReader r, bool has_reference) {
   TuningSpec t;
   if (r.has_value("free")) {
     const auto& fr = r.raw("free");
@@ -359,6 +417,22 @@ static TuningSpec parse_tuning(JsonReader r) {
   t.w_chattering = r.number("w_chattering", 0.0, JsonReader::non_negative());
   t.w_effort = r.number("w_effort", 0.0, JsonReader::non_negative());
   t.divergence_penalty = r.number("divergence_penalty", 1.0, JsonReader::positive());
+  if (r.has_value("constraints")) {
+    JsonReader k = r.object("constraints");
+    t.chattering_max = parse_limit(k, "chattering_max", "V/s", has_reference);
+    t.effort_max = parse_limit(k, "effort_max", "V^2", has_reference);
+    t.max_abs_e_max = parse_limit(k, "max_abs_e_max", "m", has_reference);
+    k.finish();
+  } else {
+    r.accept("constraints");
+  }
+  {
+    const std::uint64_t k = r.unsigned_integer("replicas", 1);
+    if (k < 1 || k > 64) r.fail("replicas", "is " + std::to_string(k) + " (expected an integer from 1 to 64)");
+    t.replicas = static_cast<int>(k);
+  }
+  const std::string agg = r.choice("replica_aggregate", "median", {"median", "mean", "max"});
+  t.replica_aggregate = agg == "mean" ? ReplicaAggregate::mean : agg == "max" ? ReplicaAggregate::max : ReplicaAggregate::median;
   r.finish();
   return t;
 }
@@ -435,7 +509,7 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   else r.accept("fuzzy");
   if (r.has_value("reference")) c.reference = parse_fuzzy(r.object("reference"), c.spec.controller.type);
   else r.accept("reference");
-  c.tuning = parse_tuning(r.object("tuning"));
+  c.tuning = parse_tuning(r.object("tuning"), c.reference.has_value());
   if (allow_scenarios && r.has_value("scenarios")) {
     const nlohmann::json base = to_json(c);  // before scenarios_json is set: the nominal config
     c.scenarios_json = r.raw("scenarios");
@@ -529,6 +603,16 @@ nlohmann::json to_json(const Config& c) {
                              {"max_output", u.max_output}, {"min_gap_fraction", u.min_gap_fraction}}},
                  {"order_constraints", u.order_constraints}, {"w_chattering", u.w_chattering},
                  {"w_effort", u.w_effort}, {"divergence_penalty", u.divergence_penalty}};
+  // Written only when used, so that the configs that leave them out keep their config hash.
+  if (u.has_constraints()) {
+    nlohmann::json k = nlohmann::json::object();
+    if (u.chattering_max.set()) k["chattering_max"] = limit_json(u.chattering_max);
+    if (u.effort_max.set()) k["effort_max"] = limit_json(u.effort_max);
+    if (u.max_abs_e_max.set()) k["max_abs_e_max"] = limit_json(u.max_abs_e_max);
+    j["tuning"]["constraints"] = k;
+  }
+  if (u.replicas != 1) j["tuning"]["replicas"] = u.replicas;
+  if (u.replica_aggregate != ReplicaAggregate::median) j["tuning"]["replica_aggregate"] = name_of(u.replica_aggregate);
   if (!c.scenarios_json.is_null()) j["scenarios"] = c.scenarios_json;
   return j;
 }

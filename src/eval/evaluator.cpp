@@ -41,9 +41,65 @@ double aggregate_costs(std::span<const double> costs, const ObjectiveSpec& o) {
 
 int default_threads() { return std::max(1, omp_get_num_procs()); }
 
-Evaluator::Evaluator(Parameterization par, std::vector<SimSpec> scenarios, ObjectiveSpec objective, int threads)
+SimSpec perturb_kv(const SimSpec& spec, double rel) {
+  SimSpec s = spec;
+  s.plant.kv *= (1.0 + rel);
+  s.model = NominalModel(s.plant);
+  return s;
+}
+
+namespace {
+
+double uniform_pm(std::uint64_t seed, std::uint64_t stream, std::uint64_t i) {
+  const std::uint64_t z = splitmix64(splitmix64(splitmix64(seed) ^ (0xD1B54A32D192ED03ULL * (stream + 1))) + i);
+  return 2.0 * (static_cast<double>(z >> 11) / 9007199254740992.0) - 1.0;  // [-1, 1)
+}
+
+constexpr double kReplicaScale = 1e-9;
+
+}  // namespace
+
+std::vector<double> replica_perturbations(int k, std::uint64_t seed) {
+  std::vector<double> v{0.0};
+  for (int r = 1; r < k; ++r) v.push_back(kReplicaScale * uniform_pm(seed, 0, static_cast<std::uint64_t>(r)));
+  return v;
+}
+
+std::vector<double> fresh_perturbations(int n, std::uint64_t seed, const std::vector<double>& used) {
+  std::vector<double> v;
+  for (std::uint64_t i = 0; static_cast<int>(v.size()) < n; ++i) {
+    const double d = kReplicaScale * uniform_pm(seed, 1, i);
+    if (d == 0.0 || std::find(used.begin(), used.end(), d) != used.end() || std::find(v.begin(), v.end(), d) != v.end())
+      continue;
+    v.push_back(d);
+  }
+  return v;
+}
+
+double aggregate_replicas(std::span<const double> v, ReplicaAggregate a) {
+  if (v.empty()) return 0.0;
+  switch (a) {
+    case ReplicaAggregate::mean: {
+      double s = 0;
+      for (double x : v) s += x;
+      return s / static_cast<double>(v.size());
+    }
+    case ReplicaAggregate::max: return *std::max_element(v.begin(), v.end());
+    case ReplicaAggregate::median: {
+      std::vector<double> w(v.begin(), v.end());
+      std::sort(w.begin(), w.end());
+      const std::size_t n = w.size();
+      return n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
+    }
+  }
+  return 0.0;
+}
+
+Evaluator::Evaluator(Parameterization par, std::vector<SimSpec> scenarios, ObjectiveSpec objective, int threads,
+                     ReplicaSpec replicas)
     : par_(std::move(par)), scenarios_(std::move(scenarios)), objective_(objective),
-      threads_(threads > 0 ? threads : default_threads()) {
+      threads_(threads > 0 ? threads : default_threads()), replicas_(std::move(replicas)) {
+  if (replicas_.kv_relative.empty()) replicas_.kv_relative = {0.0};
   // Tables are 2 MB per scenario of the default horizon: worth it for the repeated runs of a
   // tuning, capped so that sweeps over thousands of scenarios do not hold gigabytes.
   // A spec that already carries tables (a sweep shares the nominal's among the samples that do
@@ -51,6 +107,9 @@ Evaluator::Evaluator(Parameterization par, std::vector<SimSpec> scenarios, Objec
   if (scenarios_.size() <= 64)
     for (auto& s : scenarios_)
       if (!s.tables) s.tables = make_tables(s);
+  if (replicas_.kv_relative.size() > 1 || replicas_.kv_relative[0] != 0.0)
+    for (double d : replicas_.kv_relative)
+      for (const auto& s : scenarios_) runs_.push_back(d == 0.0 ? s : perturb_kv(s, d));
 }
 
 Metrics Evaluator::simulate_one(std::span<const double> x, std::size_t scenario) const {
@@ -100,23 +159,43 @@ bool Evaluator::lanes_ok() const {
   return true;
 }
 
-std::vector<Evaluation> Evaluator::evaluate(const std::vector<std::vector<double>>& xs) const {
-  const std::size_t S = scenarios_.size(), n = xs.size() * S;
+std::vector<Evaluation> Evaluator::evaluate_comps(const std::vector<const TskCompensator<double>*>& comps) const {
+  const std::vector<SimSpec>& runs = runs_.empty() ? scenarios_ : runs_;
+  const std::size_t S = scenarios_.size(), R = runs.size(), K = R / S, n = comps.size() * R;
   std::vector<Metrics> all(n);
+  run_tasks(
+      n, threads_, lanes_ok(), [&](std::size_t i) { return &runs[i % R]; }, [&](std::size_t i) { return comps[i / R]; },
+      all.data());
+  std::vector<Evaluation> out(comps.size());
+  for (std::size_t c = 0; c < comps.size(); ++c) {
+    Evaluation& e = out[c];
+    const Metrics* base = all.data() + c * R;
+    e.scenarios.assign(base, base + S);
+    for (std::size_t r = 0; r < K; ++r) {
+      const std::vector<Metrics> per(base + r * S, base + (r + 1) * S);
+      for (const Metrics& m : per) e.any_diverged |= m.diverged;
+      e.replica_objectives.push_back(objective_of(per));
+      e.replica_metrics.push_back(mean_metrics(per.data(), per.size()));
+    }
+    // One replica: exactly the nominal objective (no aggregation step at all).
+    e.objective = K == 1 ? e.replica_objectives[0] : aggregate_replicas(e.replica_objectives, replicas_.aggregate);
+  }
+  return out;
+}
+
+std::vector<Evaluation> Evaluator::evaluate(const std::vector<std::vector<double>>& xs) const {
   // Compensators are built once per candidate, before the parallel region, and only read there.
   std::vector<TskCompensator<double>> comps;
   comps.reserve(xs.size());
   for (const auto& x : xs) comps.push_back(par_.to_spec(x).make());
-  run_tasks(
-      n, threads_, lanes_ok(), [&](std::size_t i) { return &scenarios_[i % S]; },
-      [&](std::size_t i) { return &comps[i / S]; }, all.data());
-  std::vector<Evaluation> out(xs.size());
-  for (std::size_t c = 0; c < xs.size(); ++c) {
-    out[c].scenarios.assign(all.begin() + c * S, all.begin() + (c + 1) * S);
-    for (const Metrics& m : out[c].scenarios) out[c].any_diverged |= m.diverged;
-    out[c].objective = objective_of(out[c].scenarios);
-  }
-  return out;
+  std::vector<const TskCompensator<double>*> ptrs;
+  for (const auto& c : comps) ptrs.push_back(&c);
+  return evaluate_comps(ptrs);
+}
+
+Evaluation Evaluator::evaluate_replicas(const FuzzySpec* f) const {
+  const TskCompensator<double> comp = f ? f->make() : TskCompensator<double>();
+  return evaluate_comps({f ? &comp : nullptr}).front();
 }
 
 Evaluation Evaluator::evaluate(std::span<const double> x) const {

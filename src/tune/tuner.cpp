@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 
+#include "ehs/core/format.hpp"
 #include "ehs/core/hash.hpp"
 #include "ehs/optimizers/ceres_adapter.hpp"
 #include "ehs/optimizers/nlopt_adapter.hpp"
@@ -54,7 +55,122 @@ nlohmann::json point_json(const Evaluator& ev, const std::vector<Metrics>& ms, c
 
 double improvement(double base, double v) { return base > 0 ? 1.0 - v / base : 0.0; }
 
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+/// median, min, max and the values of one metric over the replicas of an evaluation.
+nlohmann::json spread_json(const std::vector<double>& v) {
+  double lo = INFINITY, hi = -INFINITY;
+  nlohmann::json vals = nlohmann::json::array();
+  for (double x : v) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    vals.push_back(finite_or_null(x));
+  }
+  return {{"median", finite_or_null(aggregate_replicas(v, ReplicaAggregate::median))},
+          {"min", finite_or_null(lo)}, {"max", finite_or_null(hi)}, {"values", vals}};
+}
+
+/// A point on the fresh perturbations: objective, mse, chattering, effort, max |e| over them.
+nlohmann::json fresh_json(const Evaluation& e) {
+  std::vector<double> mse, ch, ef, me;
+  for (const Metrics& m : e.replica_metrics) {
+    mse.push_back(m.diverged ? INFINITY : m.mse);
+    ch.push_back(m.chattering);
+    ef.push_back(m.effort);
+    me.push_back(m.max_abs_e);
+  }
+  return {{"objective", spread_json(e.replica_objectives)}, {"mse", spread_json(mse)}, {"chattering", spread_json(ch)},
+          {"effort", spread_json(ef)}, {"max_abs_e", spread_json(me)}, {"any_diverged", e.any_diverged}};
+}
+
 }  // namespace
+
+const char* MetricConstraint::name() const {
+  switch (metric) {
+    case Metric::chattering: return "chattering_max";
+    case Metric::effort: return "effort_max";
+    case Metric::max_abs_e: return "max_abs_e_max";
+  }
+  return "?";
+}
+
+double MetricConstraint::value(const Evaluation& e, ReplicaAggregate a) const {
+  std::vector<double> v;
+  for (const Metrics& m : e.replica_metrics) {
+    if (m.diverged) return INFINITY;
+    v.push_back(metric == Metric::chattering ? m.chattering : metric == Metric::effort ? m.effort : m.max_abs_e);
+  }
+  return aggregate_replicas(v, a);
+}
+
+double MetricConstraint::normalized(const Evaluation& e, ReplicaAggregate a) const {
+  const double v = value(e, a);
+  if (!std::isfinite(v)) return 1e3;
+  return (v - limit) / (limit > 0 ? limit : 1.0);
+}
+
+double TuningProblem::fitness_and_constraints(std::span<const double> x, std::span<double> c) const {
+  const Parameterization& par = ev_->parameterization();
+  std::size_t i = 0;
+  if (order_) {
+    par.constraints(x, c.first(par.num_constraints()));
+    i = par.num_constraints();
+  }
+  if (metric_.empty()) return ev_->evaluate(x).objective;
+  const Evaluation e = ev_->evaluate(x);
+  for (const auto& m : metric_) c[i++] = m.normalized(e, ev_->replicas().aggregate);
+  return e.objective;
+}
+
+void TuningProblem::constraints(std::span<const double> x, std::span<double> c) const {
+  if (metric_.empty()) {
+    if (order_) ev_->parameterization().constraints(x, c);
+    return;
+  }
+  fitness_and_constraints(x, c);
+}
+
+std::string infeasibility(const nlohmann::json& doc) {
+  if (doc.value("feasible", true) || !doc.contains("constraints")) return "";
+  std::string what;
+  for (const auto& it : doc["constraints"]["items"]) {
+    if (it["tuned"]["holds"].get<bool>()) continue;
+    const std::string n = it["name"].get<std::string>();
+    const char* unit = n == "chattering_max" ? " V/s" : n == "effort_max" ? " V^2" : " m";
+    what += (what.empty() ? "" : ", ") + n + " " + format_g(it["limit"].get<double>(), 4) + unit +
+            ", the least infeasible point found has " +
+            (it["tuned"]["value"].is_number() ? format_g(it["tuned"]["value"].get<double>(), 4) + unit
+                                              : std::string("a diverged loop"));
+  }
+  return "no feasible point found (" + what + ")";
+}
+
+ReplicaSpec replica_spec(const Config& c, std::uint64_t seed) {
+  return {replica_perturbations(c.tuning.replicas, seed), c.tuning.replica_aggregate};
+}
+
+std::vector<MetricConstraint> resolve_constraints(const Config& c, const Evaluator& ev) {
+  std::vector<MetricConstraint> out;
+  const ReplicaAggregate agg = ev.replicas().aggregate;
+  auto add = [&](const ConstraintLimit& l, MetricConstraint::Metric m) {
+    if (!l.set()) return;
+    MetricConstraint mc{m, l.value};
+    if (l.basis != ConstraintLimit::Basis::value) {
+      const FuzzySpec* f = l.basis == ConstraintLimit::Basis::reference ? &*c.reference : &*c.fuzzy;
+      const double v = mc.value(ev.evaluate_replicas(f), agg);
+      if (!std::isfinite(v))
+        throw ConfigError(c.file + ": /tuning/constraints/" + mc.name() + ": the " +
+                          (l.basis == ConstraintLimit::Basis::reference ? "reference" : "start") +
+                          " set diverges, so it gives no limit (expected a number)");
+      mc.limit = l.value * v;
+    }
+    out.push_back(mc);
+  };
+  add(c.tuning.chattering_max, MetricConstraint::Metric::chattering);
+  add(c.tuning.effort_max, MetricConstraint::Metric::effort);
+  add(c.tuning.max_abs_e_max, MetricConstraint::Metric::max_abs_e);
+  return out;
+}
 
 std::vector<MethodInfo> all_methods() {
   std::vector<MethodInfo> v;
@@ -125,6 +241,12 @@ void check_tunable(const Config& c, const std::string& method) {
   if (ceres && c.scenarios.aggregate != "mean")
     throw ConfigError(c.file + ": /scenarios/aggregate: is \"" + c.scenarios.aggregate + "\" (expected \"mean\" with " +
                       method + ": least squares minimizes the mean MSE)");
+  if (ceres && c.tuning.has_constraints())
+    throw ConfigError(c.file + ": /tuning/constraints: are not supported by " + method +
+                      " (expected no constraints with a Ceres method; use cobyla, isres or another NLopt method)");
+  if (ceres && c.tuning.replicas != 1)
+    throw ConfigError(c.file + ": /tuning/replicas: is " + std::to_string(c.tuning.replicas) + ", not supported by " +
+                      method + " (expected 1 with a Ceres method; use an NLopt method)");
   const Parameterization par(*c.fuzzy, c.tuning, c.file);  // bounds and gaps
   (void)par;
 }
@@ -139,7 +261,10 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   Parameterization par(*c.fuzzy, c.tuning, c.file);
   const ObjectiveSpec obj = objective_spec(c);
   const std::vector<SimSpec> scenarios = training_scenarios(c);
-  const Evaluator ev(par, scenarios, obj, threads);
+  const ReplicaSpec rs = replica_spec(c, o.seed);
+  const Evaluator ev(par, scenarios, obj, threads, rs);
+  const std::vector<MetricConstraint> mcs = resolve_constraints(c, ev);
+  const bool use_constraints = c.tuning.order_constraints || !mcs.empty();
   const auto starts = start_points(par.start(), par.lower(), par.upper(), std::max(1, o.starts), o.seed);
 
   // Progress across starts (which may run in parallel): totals under a mutex.
@@ -167,8 +292,8 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
       };
       const std::uint64_t seed_k = o.seed + static_cast<std::uint64_t>(k);
       if (nm) {
-        const TuningProblem prob(e);
-        runs[k] = nlopt_minimize(make_any(prob), o.method, starts[k], o.stop, seed_k, c.tuning.order_constraints, pf);
+        const TuningProblem prob(e, c.tuning.order_constraints, mcs);
+        runs[k] = nlopt_minimize(make_any(prob), o.method, starts[k], o.stop, seed_k, use_constraints, pf);
       } else {
         std::vector<std::shared_ptr<const ScenarioResiduals>> blocks;
         const double S = static_cast<double>(scenarios.size());
@@ -221,7 +346,7 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   };
   const bool parallel_starts = nm && nm->reentrant && starts.size() > 1 && threads > 1;
   if (parallel_starts) {
-    const Evaluator serial_ev(par, scenarios, obj, 1);
+    const Evaluator serial_ev(par, scenarios, obj, 1, rs);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(starts.size()); ++k) run_start(k, serial_ev);
   } else {
@@ -233,20 +358,29 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
 
-  // Best start (ties: lowest index), fixed order.
+  // Best start (ties: lowest index), fixed order: feasible before infeasible, then the objective
+  // (infeasible ones: the least violation).
   std::size_t best_k = 0;
   bool any = false;
+  auto better = [](const RunResult& a, const RunResult& b) {
+    if (a.feasible != b.feasible) return a.feasible;
+    if (!a.feasible && a.max_violation != b.max_violation) return a.max_violation < b.max_violation;
+    return a.f < b.f;
+  };
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (runs[k].x.empty()) continue;
-    if (!any || runs[k].f < runs[best_k].f) best_k = k;
+    if (!any || better(runs[k], runs[best_k])) best_k = k;
     any = true;
   }
   if (!any) throw std::runtime_error("the tuning was stopped before any evaluation");
   const RunResult& best = runs[best_k];
 
   const FuzzySpec tuned_spec = par.to_spec(best.x);
-  const std::vector<Metrics> m_start = ev.evaluate_spec(&*c.fuzzy);
-  const std::vector<Metrics> m_tuned = ev.evaluate_spec(&tuned_spec);
+  // Replica 0 is the nominal loop: its per-scenario metrics are what evaluate_spec gives.
+  const Evaluation e_start = ev.evaluate_replicas(&*c.fuzzy);
+  const Evaluation e_tuned = ev.evaluate_replicas(&tuned_spec);
+  const std::vector<Metrics>& m_start = e_start.scenarios;
+  const std::vector<Metrics>& m_tuned = e_tuned.scenarios;
   bool all_diverged = true;
   for (const auto& m : m_tuned) all_diverged &= m.diverged;
 
@@ -275,12 +409,73 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   const std::vector<Metrics> m_none = ev.evaluate_spec(nullptr);
   doc["uncompensated"] = point_json(ev, m_none, tn);
   std::vector<Metrics> m_ref;
+  Evaluation e_ref;
   if (c.reference) {
-    m_ref = ev.evaluate_spec(&*c.reference);
+    e_ref = ev.evaluate_replicas(&*c.reference);
+    m_ref = e_ref.scenarios;
     doc["reference"] = point_json(ev, m_ref, tn);
     doc["reference"]["fuzzy"] = to_json(*c.reference);
     const double mse_ref = mean_metrics(m_ref.data(), m_ref.size()).mse;
     doc["tuned"]["ratio_to_reference"] = mse_ref > 0 ? mse_tuned / mse_ref : 0.0;
+  }
+  const bool replicated = rs.kv_relative.size() > 1;
+  if (replicated) {
+    // The objective the search minimized (the replicas' aggregate); the nominal one next to it.
+    auto put = [&](const char* key, const Evaluation& e) {
+      doc[key]["objective_nominal"] = doc[key]["objective"];
+      doc[key]["objective"] = finite_or_null(e.objective);
+    };
+    put("start", e_start);
+    put("tuned", e_tuned);
+    if (c.reference) put("reference", e_ref);
+  }
+  doc["replicas"] = {{"count", static_cast<int>(rs.kv_relative.size())}, {"aggregate", name_of(rs.aggregate)},
+                     {"kv_relative", rs.kv_relative}, {"tuned", fresh_json(e_tuned)}};
+  // Constraints: value and margin (limit - value) at the start, the tuned point and the reference,
+  // measured as the search measured them (mean over the scenarios, aggregate over the replicas).
+  bool feasible = true;
+  {
+    constexpr double kTol = 1e-9;  // relative, as the NLopt adapter accepts a point
+    nlohmann::json items = nlohmann::json::array();
+    auto at = [&](const MetricConstraint& m, const Evaluation& e) {
+      const double v = m.value(e, rs.aggregate);
+      return nlohmann::json{{"value", finite_or_null(v)}, {"margin", finite_or_null(m.limit - v)},
+                            {"holds", m.normalized(e, rs.aggregate) <= kTol}};
+    };
+    for (const auto& m : mcs) {
+      nlohmann::json it = {{"name", m.name()}, {"limit", m.limit}, {"start", at(m, e_start)}, {"tuned", at(m, e_tuned)}};
+      if (c.reference) it["reference"] = at(m, e_ref);
+      const ConstraintLimit& l = m.metric == MetricConstraint::Metric::chattering ? c.tuning.chattering_max
+                                 : m.metric == MetricConstraint::Metric::effort   ? c.tuning.effort_max
+                                                                                  : c.tuning.max_abs_e_max;
+      it["basis"] = l.basis == ConstraintLimit::Basis::reference ? "reference"
+                    : l.basis == ConstraintLimit::Basis::start   ? "start"
+                                                                 : "value";
+      it["factor"] = l.basis == ConstraintLimit::Basis::value ? 1.0 : l.value;
+      feasible &= it["tuned"]["holds"].get<bool>();
+      items.push_back(it);
+    }
+    doc["constraints"] = {{"feasible", feasible}, {"relative_tolerance", kTol}, {"items", items}};
+    doc["feasible"] = feasible;
+  }
+  // Fresh perturbations: the tuned point (and the start and reference) on kv perturbations the
+  // search never saw. Their median is the figure to quote for a chaotic loop.
+  {
+    const std::vector<double> fresh = fresh_perturbations(kFreshPerturbations, o.seed, rs.kv_relative);
+    const Evaluator fev(par, scenarios, obj, threads, {fresh, rs.aggregate});
+    nlohmann::json f = {{"count", kFreshPerturbations}, {"kv_relative", fresh}};
+    f["tuned"] = fresh_json(fev.evaluate_replicas(&tuned_spec));
+    f["start"] = fresh_json(fev.evaluate_replicas(&*c.fuzzy));
+    if (c.reference) {
+      f["reference"] = fresh_json(fev.evaluate_replicas(&*c.reference));
+      const auto& rm = f["reference"]["mse"]["median"];
+      const auto& tm = f["tuned"]["mse"]["median"];
+      if (rm.is_number() && tm.is_number() && rm.get<double>() > 0)
+        f["tuned_ratio_to_reference"] = tm.get<double>() / rm.get<double>();
+    }
+    const auto& tm = f["tuned"]["mse"]["median"];
+    if (tm.is_number() && mse_tuned > 0) f["median_vs_nominal"] = tm.get<double>() / mse_tuned - 1.0;
+    doc["fresh_perturbations"] = f;
   }
   // Held-out scenarios: the same points on conditions the search never saw.
   if (!c.validation.empty()) {
@@ -292,7 +487,8 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
     v["uncompensated"] = point_json(vev, vev.evaluate_spec(nullptr), vn);
     if (c.reference) v["reference"] = point_json(vev, vev.evaluate_spec(&*c.reference), vn);
     // Generalization gap: held-out minus training objective of the tuned point.
-    v["generalization_gap"] = v["tuned"]["objective"].get<double>() - doc["tuned"]["objective"].get<double>();
+    const auto& train_obj = doc["tuned"].contains("objective_nominal") ? doc["tuned"]["objective_nominal"] : doc["tuned"]["objective"];
+    v["generalization_gap"] = v["tuned"]["objective"].get<double>() - train_obj.get<double>();
     doc["validation"] = v;
   }
   // Parameters: names, bounds, values.

@@ -29,6 +29,19 @@ struct FuzzySpec {
   TskCompensator<double> make() const;
 };
 
+/// A limit of a tuning constraint (`tuning.constraints`): a value in the metric's unit, or a
+/// factor times the same measure of the reference (the study's heuristic set) or of the start,
+/// on the same scenarios and replicas.
+struct ConstraintLimit {
+  enum class Basis { none, value, reference, start };
+  Basis basis = Basis::none;  ///< none = no constraint
+  double value = 0;           ///< the limit (value) or the factor (reference, start)
+  bool set() const { return basis != Basis::none; }
+};
+
+/// How the K replicas of a candidate become one value (`tuning.replica_aggregate`).
+enum class ReplicaAggregate { median, mean, max };
+
 /// Tuning section (see README "tuning"). Parsed and validated with the rest of the config.
 struct TuningSpec {
   bool free_centers_e = true, free_centers_de = true, free_outputs = true;
@@ -41,6 +54,12 @@ struct TuningSpec {
   double w_chattering = 0;         ///< objective weight on chattering (m^2 per V/s)
   double w_effort = 0;             ///< objective weight on effort (m^2 per V^2)
   double divergence_penalty = 1.0; ///< objective of a diverged simulation, m^2 (plus the unrun fraction)
+  /// Inequality constraints on the tuned point (mean over the training scenarios, aggregated
+  /// over the replicas like the objective): chattering (V/s), effort (V^2), max |e| (m).
+  ConstraintLimit chattering_max, effort_max, max_abs_e_max;
+  int replicas = 1;                ///< K: the nominal loop plus K-1 copies with kv perturbed by ~1e-9
+  ReplicaAggregate replica_aggregate = ReplicaAggregate::median;
+  bool has_constraints() const { return chattering_max.set() || effort_max.set() || max_abs_e_max.set(); }
 };
 
 /// A scenario resolved to a simulation spec.
@@ -100,5 +119,6 @@ const char* name_of(Switching s);
 const char* name_of(RuleBase r);
 const char* name_of(TNorm t);
 const char* name_of(FluctuationProfile p);
+const char* name_of(ReplicaAggregate a);
 
 }  // namespace ehs

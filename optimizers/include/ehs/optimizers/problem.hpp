@@ -31,12 +31,25 @@ concept ConstrainedProblem = Problem<P> && requires(const P& p, std::span<const 
   p.constraints(x, c);
 };
 
+/// A constrained problem whose objective and constraints come from one expensive evaluation
+/// (a simulation): `fitness_and_constraints(x, c)` returns f(x) and writes c(x). It may declare
+/// its constraints `required()`: an optimizer without native constraints must then honour them
+/// some other way (the NLopt adapter wraps it in an augmented Lagrangian).
+template <class P>
+concept JointProblem = ConstrainedProblem<P> && requires(const P& p, std::span<const double> x, std::span<double> c) {
+  { p.fitness_and_constraints(x, c) } -> std::convertible_to<double>;
+  { p.required() } -> std::convertible_to<bool>;
+};
+
 /// Type-erased problem: what the compiled adapters take.
 struct AnyProblem {
   std::vector<double> lower, upper;
   std::function<double(std::span<const double>)> fitness;
   std::size_t num_constraints = 0;
   std::function<void(std::span<const double>, std::span<double>)> constraints;
+  /// Optional: f and c from one evaluation (the adapter caches c for the constraint callback).
+  std::function<double(std::span<const double>, std::span<double>)> fitness_and_constraints;
+  bool constraints_required = false;  ///< the constraints must hold for every method
   std::size_t dim() const { return lower.size(); }
 };
 
@@ -49,6 +62,12 @@ AnyProblem make_any(const P& p) {
   if constexpr (ConstrainedProblem<P>) {
     a.num_constraints = p.num_constraints();
     a.constraints = [&p](std::span<const double> x, std::span<double> c) { p.constraints(x, c); };
+  }
+  if constexpr (JointProblem<P>) {
+    a.fitness_and_constraints = [&p](std::span<const double> x, std::span<double> c) {
+      return static_cast<double>(p.fitness_and_constraints(x, c));
+    };
+    a.constraints_required = p.required();
   }
   return a;
 }
@@ -76,6 +95,8 @@ struct RunResult {
   int iterations = 0;  ///< solver iterations (Ceres)
   std::string stop_reason;
   bool interrupted = false;  ///< stopped by the progress callback (e.g. SIGINT)
+  bool feasible = true;      ///< x satisfies the constraints (else: the least infeasible point seen)
+  double max_violation = 0;  ///< max(0, c_i(x)) over the constraints at x
   std::vector<HistoryPoint> history;
 };
 

@@ -1,0 +1,209 @@
+// tuning.constraints: real inequality constraints on chattering, effort and max |e| (issue 12).
+// Each constraint is checked where it matters: by re-simulating the returned point.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_util.hpp"
+#include "ehs/config/config.hpp"
+#include "ehs/sim/run.hpp"
+#include "ehs/tune/tuner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string paper(const std::string& f) { return std::string(EHS_SOURCE_DIR) + "/configs/paper/" + f; }
+
+ehs::TuneOptions quick(const std::string& method, int evals) {
+  ehs::TuneOptions o;
+  o.method = method;
+  o.threads = 2;
+  o.seed = 3;
+  o.stop.max_evals = evals;
+  return o;
+}
+
+/// The SM preset with `tuning` replaced.
+ehs::Config sm_with(const nlohmann::json& tuning) {
+  nlohmann::json j = ehs::read_json_file(paper("sm_sat_equal.json"));
+  j["tuning"] = tuning;
+  return ehs::parse_config(j, "sm_constrained.json");
+}
+
+double simulated_chattering(const ehs::Config& c, const ehs::FuzzySpec& f) {
+  ehs::Config x = c;
+  x.fuzzy = f;
+  return ehs::run_config(x).chattering;
+}
+
+// COBYLA and ISRES natively, BOBYQA under AUGLAG. Unconstrained, each of them raises the
+// chattering well above the heuristic set's within the same budget (COBYLA 297, ISRES 140,
+// BOBYQA 106 V/s against 54.9 V/s), so the constraint is active.
+class ConstraintHolds : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ConstraintHolds, AtTheReturnedPointByReSimulation) {
+  const std::string m = GetParam();
+  const ehs::Config c = sm_with({{"constraints", {{"chattering_max", "reference"}}}});
+  const ehs::Config plain = sm_with(nlohmann::json::object());
+  const auto d = ehs::tune(c, quick(m, 60));
+  const auto u = ehs::tune(plain, quick(m, 60));
+  const double limit = simulated_chattering(c, *c.reference);
+  ASSERT_TRUE(d["feasible"].get<bool>()) << m;
+  const auto& it = d["constraints"]["items"][0];
+  EXPECT_EQ(it["name"], "chattering_max");
+  EXPECT_EQ(it["limit"].get<double>(), limit);  // "reference" = the heuristic set on the same scenario
+  EXPECT_EQ(it["reference"]["margin"].get<double>(), 0.0);
+  const ehs::Config back = ehs::parse_config(d, "tuned.json");
+  const double ch = ehs::run_config(back).chattering;
+  EXPECT_LE(ch, limit * (1 + 1e-9)) << m;
+  EXPECT_EQ(it["tuned"]["value"].get<double>(), ch);
+  EXPECT_DOUBLE_EQ(it["tuned"]["margin"].get<double>(), limit - ch);
+  // The constraint is active: without it the same search ends far above the limit.
+  EXPECT_GT(u["tuned"]["metrics"]["chattering"].get<double>(), 1.5 * limit) << m;
+  // And it does no worse than the (feasible) start within the limit; the local methods improve
+  // on it (60 evaluations are ISRES's first population only).
+  if (m == "isres") EXPECT_LE(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>());
+  else EXPECT_LT(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>()) << m;
+  if (m == "bobyqa") EXPECT_NE(d["stop_reason"].get<std::string>().find("auglag(bobyqa)"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, ConstraintHolds, ::testing::Values("cobyla", "isres", "bobyqa"));
+
+TEST(Constraints, EffortAndMaxErrorLimitsHold) {
+  // Effort within +10 % of the heuristic's and max |e| below the start's, together with chattering.
+  const ehs::Config c = sm_with({{"constraints",
+                                  {{"chattering_max", "reference"}, {"effort_max", {{"reference", 1.1}}},
+                                   {"max_abs_e_max", {{"start", 1.0}}}}}});
+  const auto d = ehs::tune(c, quick("cobyla", 60));
+  ASSERT_TRUE(d["feasible"].get<bool>());
+  const ehs::Metrics m = ehs::run_config(ehs::parse_config(d, "tuned.json"));
+  ehs::Config ref = c;
+  ref.fuzzy = c.reference;
+  const ehs::Metrics mr = ehs::run_config(ref), ms = ehs::run_config(c);
+  const auto& items = d["constraints"]["items"];
+  ASSERT_EQ(items.size(), 3u);
+  EXPECT_DOUBLE_EQ(items[1]["limit"].get<double>(), 1.1 * mr.effort);
+  EXPECT_EQ(items[2]["limit"].get<double>(), ms.max_abs_e);
+  EXPECT_LE(m.chattering, mr.chattering * (1 + 1e-9));
+  EXPECT_LE(m.effort, 1.1 * mr.effort * (1 + 1e-9));
+  EXPECT_LE(m.max_abs_e, ms.max_abs_e * (1 + 1e-9));
+}
+
+TEST(Constraints, InfeasibleProblemIsFlaggedNotReportedAsSuccess) {
+  const ehs::Config c = sm_with({{"constraints", {{"chattering_max", 0.01}}}});  // below anything reachable
+  const auto d = ehs::tune(c, quick("cobyla", 30));
+  EXPECT_FALSE(d["feasible"].get<bool>());
+  EXPECT_FALSE(d["constraints"]["items"][0]["tuned"]["holds"].get<bool>());
+  EXPECT_LT(d["constraints"]["items"][0]["tuned"]["margin"].get<double>(), 0.0);
+  EXPECT_NE(ehs::infeasibility(d).find("no feasible point found (chattering_max 0.01 V/s"), std::string::npos)
+      << ehs::infeasibility(d);
+}
+
+TEST(Constraints, CeresMethodsRefuseAConstrainedConfig) {
+  const ehs::Config c = sm_with({{"constraints", {{"chattering_max", 60}}}});
+  try {
+    ehs::check_tunable(c, "ceres-lm");
+    FAIL() << "no error";
+  } catch (const ehs::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tuning/constraints: are not supported by ceres-lm"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Constraints, ConfigRoundTripsAndLeavesOtherConfigsHashesAlone) {
+  const ehs::Config c = sm_with({{"constraints", {{"chattering_max", "reference"}, {"effort_max", {{"start", 1.1}}},
+                                                  {"max_abs_e_max", 0.05}}},
+                                 {"replicas", 8}, {"replica_aggregate", "max"}});
+  const nlohmann::json j = ehs::to_json(c);
+  EXPECT_EQ(j["tuning"]["constraints"]["chattering_max"], "reference");
+  EXPECT_EQ(j["tuning"]["constraints"]["effort_max"]["start"], 1.1);
+  EXPECT_EQ(j["tuning"]["constraints"]["max_abs_e_max"], 0.05);
+  EXPECT_EQ(j["tuning"]["replicas"], 8);
+  EXPECT_EQ(ehs::to_json(ehs::parse_config(j, "x.json")), j);
+  // A config without the new keys resolves exactly as before (its config hash is unchanged).
+  const ehs::Config plain = ehs::load_config(paper("sm_sat_equal.json"));
+  EXPECT_FALSE(ehs::to_json(plain)["tuning"].contains("constraints"));
+  EXPECT_FALSE(ehs::to_json(plain)["tuning"].contains("replicas"));
+}
+
+TEST(Constraints, BadLimitsAreOneLineErrors) {
+  auto msg = [](const nlohmann::json& tuning, bool with_reference = true) {
+    nlohmann::json j = ehs::read_json_file(paper("sm_sat_equal.json"));
+    if (!with_reference) j.erase("reference");
+    j["tuning"] = tuning;
+    try {
+      ehs::parse_config(j, "c.json");
+    } catch (const ehs::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg({{"constraints", {{"chattering_max", "heuristic"}}}})
+                .find("c.json: /tuning/constraints/chattering_max: is \"heuristic\" (expected a number > 0 in V/s"),
+            std::string::npos);
+  EXPECT_NE(msg({{"constraints", {{"chattering_max", "reference"}}}}, false).find("but the config has no reference section"),
+            std::string::npos);
+  EXPECT_NE(msg({{"constraints", {{"effort_max", -1}}}}).find("/tuning/constraints/effort_max: "), std::string::npos);
+  EXPECT_NE(msg({{"constraints", {{"effort_max", {{"reference", 0}}}}}}).find("/tuning/constraints/effort_max/reference: "),
+            std::string::npos);
+  EXPECT_NE(msg({{"constraints", {{"chatering_max", 1}}}}).find("did you mean \"chattering_max\""), std::string::npos);
+  EXPECT_NE(msg({{"replicas", 0}}).find("/tuning/replicas: is 0 (expected an integer from 1 to 64)"), std::string::npos);
+  EXPECT_NE(msg({{"replica_aggregate", "mode"}}).find("/tuning/replica_aggregate: "), std::string::npos);
+}
+
+// --- the CLI end to end ---
+
+class ConstraintCli : public ::testing::Test {
+ protected:
+  void write(const std::string& name, const nlohmann::json& tuning) {
+    nlohmann::json j = ehs::read_json_file(paper("sm_sat_equal.json"));
+    j["tuning"] = tuning;
+    ehs_test::spit(dir_ / name, j.dump(1));
+  }
+  ehs_test::TempDir tmp_{"ehs_constraint"};
+  const fs::path& dir_ = tmp_.path();
+};
+
+TEST_F(ConstraintCli, ConstrainedTunedJsonReplaysToTheMetricsItReports) {
+  write("c.json", {{"constraints", {{"chattering_max", "reference"}}}});
+  const auto t = ehs_test::run_cli_line("--method cobyla c.json --out tuned.json --max-evals 40 --threads 2", dir_);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto doc = nlohmann::json::parse(ehs_test::slurp(dir_ / "tuned.json"));
+  const auto s = ehs_test::run_cli_line("simulate tuned.json", dir_);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto m = nlohmann::json::parse(s.out);
+  for (const char* k : {"mse", "chattering", "effort", "max_abs_e"}) EXPECT_EQ(m[k], doc["tuned"]["metrics"][k]) << k;
+  EXPECT_EQ(m["chattering"], doc["constraints"]["items"][0]["tuned"]["value"]);
+  EXPECT_TRUE(doc["feasible"].get<bool>());
+}
+
+TEST_F(ConstraintCli, InfeasibleExitsOneWithOneLineAndACompleteJson) {
+  write("inf.json", {{"constraints", {{"chattering_max", 0.01}}}});
+  const auto t = ehs_test::run_cli_line("--method cobyla inf.json --out tuned.json --max-evals 20 --threads 2 --quiet", dir_);
+  EXPECT_EQ(t.exit_code, 1);
+  EXPECT_EQ(std::count(t.err.begin(), t.err.end(), '\n'), 1) << t.err;
+  EXPECT_EQ(t.err.rfind("ehstune: error: inf.json: /tuning/constraints: no feasible point found (chattering_max 0.01 V/s", 0), 0u)
+      << t.err;
+  const auto doc = nlohmann::json::parse(ehs_test::slurp(dir_ / "tuned.json"));
+  EXPECT_FALSE(doc["feasible"].get<bool>());
+  EXPECT_TRUE(doc["complete"].get<bool>());
+  for (const char* k : {"config", "start", "tuned", "reference", "constraints", "fresh_perturbations", "parameters", "history"})
+    EXPECT_TRUE(doc.contains(k)) << k;
+}
+
+TEST_F(ConstraintCli, CeresRefusesAConstrainedConfigWithExitTwo) {
+  write("c.json", {{"constraints", {{"chattering_max", 60}}}});
+  const auto t = ehs_test::run_cli_line("--method ceres-lm c.json --out tuned.json --max-evals 20", dir_);
+  EXPECT_EQ(t.exit_code, 2);
+  EXPECT_EQ(t.err,
+            "ehstune: error: c.json: /tuning/constraints: are not supported by ceres-lm (expected no constraints with a "
+            "Ceres method; use cobyla, isres or another NLopt method)\n");
+  EXPECT_FALSE(fs::exists(dir_ / "tuned.json"));
+}
+
+}  // namespace

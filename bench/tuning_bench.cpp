@@ -186,6 +186,31 @@ void BM_CeresJacobian(benchmark::State& st) {
 }
 BENCHMARK(BM_CeresJacobian)->Arg(0)->Arg(1)->ArgName("numeric")->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The chaos-proof objective (tuning.replicas = 8): one candidate on the nominal loop and 7 kv
+// replicas, run together through the lanes on one thread, against one nominal simulation.
+// Counter replicas_over_nominal: the target is <= 1.5.
+void BM_ReplicaObjective8(benchmark::State& st) {
+  const Config c = paper(st.range(0) ? "sm_sat_equal.json" : "fl_equal.json");
+  const Parameterization par(*c.fuzzy, c.tuning, c.file);
+  const Evaluator rep(par, {c.spec}, objective_spec(c), 1, {replica_perturbations(8, 0), ReplicaAggregate::median});
+  const Evaluator nom(par, {c.spec}, objective_spec(c), 1);
+  const std::vector<double> x = par.start();
+  double t_rep = 0, t_nom = 0;
+  for (auto _ : st) {
+    const auto a = clk::now();
+    benchmark::DoNotOptimize(rep.evaluate(x).objective);
+    const auto b = clk::now();
+    benchmark::DoNotOptimize(nom.evaluate(x).objective);
+    const auto d = clk::now();
+    t_rep += seconds(a, b);
+    t_nom += seconds(b, d);
+  }
+  st.counters["ms_replicas8"] = 1e3 * t_rep / st.iterations();
+  st.counters["ms_nominal"] = 1e3 * t_nom / st.iterations();
+  st.counters["replicas_over_nominal"] = t_rep / t_nom;
+}
+BENCHMARK(BM_ReplicaObjective8)->Arg(0)->Arg(1)->ArgName("sm")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -52,7 +52,7 @@ target_compile_definitions(ehs PUBLIC EHS_VERSION="${PROJECT_VERSION}")
 add_subdirectory(optimizers)
 
 # --- tuning: the problem, multi-start and the tuned-result document, over the optimizers ---
-add_library(ehs_tune src/tune/tuner.cpp src/tune/summary.cpp)
+add_library(ehs_tune src/tune/tuner.cpp src/tune/summary.cpp src/tune/front.cpp)
 add_library(ehs::tune ALIAS ehs_tune)
 target_link_libraries(ehs_tune PUBLIC ehs::optimizers)
 

@@ -27,6 +27,7 @@
 #include "ehs/report/report.hpp"
 #include "ehs/sim/run.hpp"
 #include "ehs/sweep/sweep.hpp"
+#include "ehs/tune/front.hpp"
 #include "ehs/tune/summary.hpp"
 #include "ehs/tune/tuner.hpp"
 
@@ -245,7 +246,7 @@ int cmd_tune(const TuneArgs& a) {
 struct BatchArgs {
   std::string file, out_dir, method, shard;
   bool merge = false;
-  int threads = 0, weights = 0, starts = 1, max_evals = 2000;
+  int threads = 0, weights = 0, levels = 0, starts = 1, max_evals = 2000;
   std::uint64_t seed = 0;
   double w_max = 0;
   bool force = false, quiet = false;
@@ -563,7 +564,43 @@ int cmd_batch(const BatchArgs& a) {
 }
 
 
+/// `pareto --levels K`: the epsilon-constraint front, one tuned JSON per level next to pareto.json.
+int cmd_pareto_epsilon(const BatchArgs& a) {
+  const Config c = ehs::load_config(a.file);
+  const std::string stem = std::filesystem::path(a.file).stem().string();
+  const std::filesystem::path dir =
+      a.out_dir.empty() ? std::filesystem::path("results") / "pareto" / (stem + "." + a.method + ".eps") : std::filesystem::path(a.out_dir);
+  ehs::FrontOptions fo;
+  fo.levels = a.levels;
+  fo.tune.method = a.method;
+  fo.tune.seed = a.seed;
+  fo.tune.threads = a.threads;
+  fo.tune.starts = a.starts;
+  fo.tune.stop.max_evals = a.max_evals;
+  fo.tune.progress = [](int, double) { return g_signal.load() == 0; };
+  ehs::check_tunable(c, a.method);
+  probe_writable((dir / "pareto.json").string());
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  fo.on_level = [&](std::size_t i, const nlohmann::json& d) {
+    const std::string f = (dir / (stem + "." + a.method + ".eps" + std::to_string(i) + ".json")).string();
+    ehs::write_file_atomic(f, d.dump(2) + "\n");
+    if (!a.quiet)
+      std::fprintf(stderr, "level %zu: chattering %.4g V/s, MSE %.4g m² -> %s\n", i,
+                   d["tuned"]["metrics"]["chattering"].get<double>(), d["tuned"]["metrics"]["mse"].get<double>(), f.c_str());
+  };
+  const nlohmann::json front = ehs::epsilon_front(c, fo);
+  const std::string pj = (dir / "pareto.json").string(), pm = (dir / "pareto.md").string();
+  ehs::write_file_atomic(pj, front.dump(2) + "\n");
+  ehs::write_file_atomic(pm, ehs::front_markdown(front));
+  std::printf("pareto: %s\npareto: %s\n", pj.c_str(), pm.c_str());
+  if (const int sig = g_signal.load()) return 128 + sig;
+  return 0;
+}
+
 int cmd_pareto(const BatchArgs& a) {
+  if (a.levels > 0) return cmd_pareto_epsilon(a);
+  if (a.weights == 0) throw ehs::ConfigError("pareto: neither --weights nor --levels given (expected one of them)");
   ehs::ParetoOptions po;
   po.method = a.method;
   po.weights = a.weights;
@@ -854,7 +891,8 @@ int run(int argc, char** argv) {
   auto* pareto = app.add_subcommand("pareto", "Tune one config for K chattering weights; write the MSE/chattering Pareto front");
   pareto->add_option("config", pareto_args.file, "Config JSON to tune (its fuzzy section is the start)")->required();
   pareto->add_option("--method,-m", pareto_args.method, "Optimization method (an NLopt one: see `ehstune methods`)")->required();
-  pareto->add_option("--weights", pareto_args.weights, "K >= 2 weights: 0 and K-1 log-spaced from W/1000 to W")->required()->check(CLI::Range(2, 1000));
+  auto* weights_opt = pareto->add_option("--weights", pareto_args.weights, "Weighted sum: K >= 2 weights, 0 and K-1 log-spaced from W/1000 to W")->check(CLI::Range(2, 1000));
+  pareto->add_option("--levels", pareto_args.levels, "Epsilon-constraint: K >= 2 chattering levels from the uncompensated loop to the unconstrained optimum (plus the reference's)")->check(CLI::Range(2, 1000))->excludes(weights_opt);
   pareto->add_option("--w-max", pareto_args.w_max, "W, the largest weight (m² per V/s; default 10 * MSE / chattering of the start point)")->check(CLI::PositiveNumber);
   pareto->add_option("--out-dir", pareto_args.out_dir, "Output folder (default results/pareto/<config-stem>.<method>)");
   pareto->add_option("--seed", pareto_args.seed, "Seed for multi-start points and stochastic methods")->capture_default_str();

@@ -17,6 +17,15 @@ double num(const nlohmann::json& j, const char* a, const char* b) {
 
 std::string cell(double v, int prec = 4) { return std::isnan(v) ? "–" : g(v, prec); }
 
+/// The tuned point's MSE on the fresh kv perturbations: "median (min–max)".
+std::string fresh(const nlohmann::json& j) {
+  const nlohmann::json::json_pointer p("/fresh_perturbations/tuned/mse");
+  if (!j.contains(p)) return "–";
+  const auto& m = j.at(p);
+  auto v = [&](const char* k) { return m.contains(k) && m[k].is_number() ? m[k].get<double>() : NAN; };
+  return cell(v("median")) + " (" + cell(v("min")) + "–" + cell(v("max")) + ")";
+}
+
 }  // namespace
 
 nlohmann::json load_result(const std::string& file) {
@@ -30,7 +39,8 @@ std::string results_table(const std::vector<ResultRow>& rows) {
   std::string s =
       "| result | method | seed | starts | MSE start (m²) | MSE heuristic (m²) | MSE tuned (m²) | tuned/heuristic | "
       "better than start | chattering start → tuned (V/s) | effort tuned (V²) | evaluations | wall time (s) | "
-      "kv sensitivity (spread) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "kv sensitivity (spread) | MSE fresh median (min–max) (m²) | constraints |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const auto& j = r.result;
     const double ms = num(j["start"], "metrics", "mse"), mt = num(j["tuned"], "metrics", "mse");
@@ -45,7 +55,11 @@ std::string results_table(const std::vector<ResultRow>& rows) {
          std::to_string(j.value("starts", 1)) + " | " + cell(ms) + " | " + cell(mr) + " | " + cell(mt) + " | " + ratio +
          " | " + better + " | " + cell(cs) + " → " + cell(ct) + " | " + cell(et) + " | " +
          std::to_string(j.value("evaluations", 0L)) + " | " + cell(j.value("wall_time_s", NAN), 3) + " | " +
-         (std::isnan(spread) ? "–" : g(100.0 * spread, 2) + " %") + " |\n";
+         (std::isnan(spread) ? "–" : g(100.0 * spread, 2) + " %") + " | " + fresh(j) + " | " +
+         (!j.contains("constraints") || j["constraints"]["items"].empty()
+              ? "–"
+              : (j.value("feasible", true) ? "feasible" : "INFEASIBLE")) +
+         " |\n";
   }
   return s;
 }

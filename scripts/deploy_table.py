@@ -15,6 +15,8 @@ print("| result | rules | t-norm | symmetry | start | MSE fresh median (m²) | f
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for f in sys.argv[1:]:
     d = json.load(open(f))
+    if not isinstance(d, dict) or "fresh_perturbations" not in d:
+        continue  # a batch summary, or a result from before fresh perturbations
     cfg = d["config"]
     fr = d["fresh_perturbations"]
     t, r = fr["tuned"], fr.get("reference")

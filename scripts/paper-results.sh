@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the committed tuning results under results/ and their tables in results/README.md.
-# Usage: scripts/paper-results.sh [BUILD_DIR]   (about 10 minutes on the 2-core machine)
+# Usage: scripts/paper-results.sh [BUILD_DIR]   (about 25 minutes on the 2-core machine, 15 of them deploy)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build}
@@ -27,10 +27,25 @@ for c in fl_robust fl_nominal sm_robust sm_nominal; do
   run --method cobyla configs/robust/$c.json --out results/robust/$c.cobyla.json
 done
 
+# F. Deploy (issue 12): constrained tuning (chattering <= the heuristic set's, effort <= 1.1x),
+#    the study of symmetry / rules / t-norm / start, the fronts; writes results/deploy/README.md.
+bash scripts/deploy-results.sh "$B"
+
 table() { "$E" summary "$@"; }
 {
   cat <<'TXT'
 # Tuning results
+
+## Compensators an engineer would deploy
+
+Tuned under chattering <= the study's heuristic set's and effort <= 1.1x its; MSE = median over
+16 fresh kv perturbations. Study, fronts and commands: [deploy/README.md](deploy/README.md).
+
+TXT
+  sed -n '/^| preset/,/^$/p' results/deploy/README.md
+  cat <<'TXT'
+The sections below are the unconstrained tunings: their lower MSEs are paid in chattering (the
+"chattering start → tuned" column), which the table above does not allow.
 
 Made by `scripts/paper-results.sh` (the tuned JSON files are beside this file; every one replays
 with `ehstune simulate FILE` to the MSE it reports). Settings: odd symmetry (9 free values: 3

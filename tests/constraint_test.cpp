@@ -156,6 +156,29 @@ TEST(Constraints, BadLimitsAreOneLineErrors) {
   EXPECT_NE(msg({{"replica_aggregate", "mode"}}).find("/tuning/replica_aggregate: "), std::string::npos);
 }
 
+TEST(Constraints, ContinuationClimbsFromTheUncompensatedLoopToTheLimit) {
+  const ehs::Config c = sm_with({{"constraints", {{"chattering_max", "reference"}}}, {"continuation", 3}});
+  const auto d = ehs::tune(c, quick("cobyla", 40));
+  const auto& steps = d["continuation"]["steps"];
+  ASSERT_EQ(steps.size(), 2u);  // one intermediate level, then the limit
+  ehs::Config none = c;
+  none.fuzzy.reset();
+  const double c0 = ehs::run_config(none).chattering, limit = simulated_chattering(c, *c.reference);
+  EXPECT_EQ(d["continuation"]["uncompensated_chattering"].get<double>(), c0);
+  EXPECT_DOUBLE_EQ(steps[0]["level"].get<double>(), c0 + 0.5 * (limit - c0));
+  EXPECT_EQ(steps[1]["level"].get<double>(), limit);
+  EXPECT_LE(steps[0]["chattering"].get<double>(), steps[0]["level"].get<double>() * (1 + 1e-9));
+  // Each level starts from the one below, so the MSE only falls.
+  EXPECT_LE(steps[1]["mse"].get<double>(), steps[0]["mse"].get<double>());
+  EXPECT_EQ(d["evaluations"].get<long>(), steps[0]["evaluations"].get<long>() + steps[1]["evaluations"].get<long>());
+  ASSERT_TRUE(d["feasible"].get<bool>());
+  EXPECT_LE(ehs::run_config(ehs::parse_config(d, "tuned.json")).chattering, limit * (1 + 1e-9));
+  // The start reported is the config's own set, and the config as given (continuation included).
+  EXPECT_EQ(d["start"]["metrics"]["mse"].get<double>(), ehs::run_config(c).mse);
+  EXPECT_EQ(d["config"]["tuning"]["continuation"], 3);
+  EXPECT_EQ(d["config_hash"], ehs::config_hash(c));
+}
+
 // --- the CLI end to end ---
 
 class ConstraintCli : public ::testing::Test {

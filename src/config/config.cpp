@@ -431,6 +431,13 @@ static TuningSpec parse_tuning(JsonReader r, bool has_reference) {
     if (k < 1 || k > 64) r.fail("replicas", "is " + std::to_string(k) + " (expected an integer from 1 to 64)");
     t.replicas = static_cast<int>(k);
   }
+  {
+    const std::uint64_t n = r.unsigned_integer("continuation", 0);
+    if (n == 1 || n > 100) r.fail("continuation", "is " + std::to_string(n) + " (expected 0 = off, or 2 to 100 levels)");
+    t.continuation = static_cast<int>(n);
+    if (n > 0 && !t.chattering_max.set())
+      r.fail("continuation", "is " + std::to_string(n) + " without a chattering limit (expected /tuning/constraints/chattering_max too)");
+  }
   const std::string agg = r.choice("replica_aggregate", "median", {"median", "mean", "max"});
   t.replica_aggregate = agg == "mean" ? ReplicaAggregate::mean : agg == "max" ? ReplicaAggregate::max : ReplicaAggregate::median;
   r.finish();
@@ -612,6 +619,7 @@ nlohmann::json to_json(const Config& c) {
     j["tuning"]["constraints"] = k;
   }
   if (u.replicas != 1) j["tuning"]["replicas"] = u.replicas;
+  if (u.continuation != 0) j["tuning"]["continuation"] = u.continuation;
   if (u.replica_aggregate != ReplicaAggregate::median) j["tuning"]["replica_aggregate"] = name_of(u.replica_aggregate);
   if (!c.scenarios_json.is_null()) j["scenarios"] = c.scenarios_json;
   return j;

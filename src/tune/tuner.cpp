@@ -251,8 +251,59 @@ void check_tunable(const Config& c, const std::string& method) {
   (void)par;
 }
 
+namespace {
+
+/// tuning.continuation = N: the chattering limit L is reached through N-1 constrained searches at
+/// levels evenly spaced above the uncompensated loop's chattering c0 (c0 + (L-c0)*i/(N-1),
+/// i = 1..N-1, the last one L itself), the first from the start set with its outputs at 0 (the
+/// uncompensated loop, feasible at every level), each next one from the previous result. One
+/// constrained search from the start set stays in the basin of the start's switching pattern;
+/// climbing from the smooth loop finds far better compensators (results/deploy/README.md).
+nlohmann::json tune_continuation(const Config& c, const TuneOptions& o) {
+  const int threads = o.threads > 0 ? o.threads : default_threads();
+  const auto t0 = std::chrono::steady_clock::now();
+  Config base = c;
+  base.tuning.continuation = 0;
+  const Parameterization par(*c.fuzzy, c.tuning, c.file);
+  const Evaluator ev(par, training_scenarios(c), objective_spec(c), threads, replica_spec(c, o.seed));
+  double limit = 0;
+  for (const auto& m : resolve_constraints(c, ev))
+    if (m.metric == MetricConstraint::Metric::chattering) limit = m.limit;
+  const double c0 = MetricConstraint{MetricConstraint::Metric::chattering, 0}.value(ev.evaluate_replicas(nullptr),
+                                                                                    ev.replicas().aggregate);
+  FuzzySpec from = *c.fuzzy;
+  std::fill(from.outputs.begin(), from.outputs.end(), 0.0);
+  const int n = c.tuning.continuation;
+  nlohmann::json steps = nlohmann::json::array();
+  long evals = 0;
+  nlohmann::json doc;
+  for (int i = 1; i < n; ++i) {
+    const bool last = i == n - 1;
+    Config ci = base;
+    if (!last) ci.tuning.chattering_max = {ConstraintLimit::Basis::value, c0 + (limit - c0) * i / (n - 1)};
+    TuneOptions oi = o;
+    oi.warm_start = from;
+    doc = tune(ci, oi);
+    evals += doc["evaluations"].get<long>();
+    steps.push_back({{"level", last ? limit : c0 + (limit - c0) * i / (n - 1)},
+                     {"mse", doc["tuned"]["metrics"]["mse"]}, {"chattering", doc["tuned"]["metrics"]["chattering"]},
+                     {"feasible", doc["feasible"]}, {"evaluations", doc["evaluations"]}});
+    if (!doc["complete"].get<bool>()) break;
+    if (doc["feasible"].get<bool>()) from = *parse_config(doc, c.file).fuzzy;
+  }
+  doc["config"]["tuning"]["continuation"] = n;  // the config as given
+  doc["config_hash"] = config_hash(c);
+  doc["continuation"] = {{"levels", n}, {"uncompensated_chattering", c0}, {"steps", steps}};
+  doc["evaluations"] = evals;
+  doc["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return doc;
+}
+
+}  // namespace
+
 nlohmann::json tune(const Config& c, const TuneOptions& o) {
   check_tunable(c, o.method);
+  if (c.tuning.continuation > 0 && !o.warm_start) return tune_continuation(c, o);
   const NloptMethod* nm = find_nlopt_method(o.method);
   const CeresMethod* cm = find_ceres(o.method);
   const int threads = o.threads > 0 ? o.threads : default_threads();
@@ -265,7 +316,8 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   const Evaluator ev(par, scenarios, obj, threads, rs);
   const std::vector<MetricConstraint> mcs = resolve_constraints(c, ev);
   const bool use_constraints = c.tuning.order_constraints || !mcs.empty();
-  const auto starts = start_points(par.start(), par.lower(), par.upper(), std::max(1, o.starts), o.seed);
+  const auto starts = start_points(o.warm_start ? par.from_spec(*o.warm_start) : par.start(), par.lower(), par.upper(),
+                                   std::max(1, o.starts), o.seed);
 
   // Progress across starts (which may run in parallel): totals under a mutex.
   std::mutex mu;

@@ -58,6 +58,7 @@ struct TuningSpec {
   /// over the replicas like the objective): chattering (V/s), effort (V^2), max |e| (m).
   ConstraintLimit chattering_max, effort_max, max_abs_e_max;
   int replicas = 1;                ///< K: the nominal loop plus K-1 copies with kv perturbed by ~1e-9
+  int continuation = 0;            ///< N >= 2: reach chattering_max through N-1 warm-started levels from the uncompensated loop
   ReplicaAggregate replica_aggregate = ReplicaAggregate::median;
   bool has_constraints() const { return chattering_max.set() || effort_max.set() || max_abs_e_max.set(); }
 };

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -70,6 +71,9 @@ struct TuneOptions {
   StopCriteria stop;
   /// Called with (evaluations, best objective); return false to stop early (SIGINT).
   ProgressFn progress;
+  /// Start the search here instead of at the config's fuzzy section (which still sets the bounds
+  /// and is reported as the start). Used by the continuation and the epsilon front.
+  std::optional<FuzzySpec> warm_start;
 };
 
 /// Training scenarios of a config (the nominal spec alone when it lists none).

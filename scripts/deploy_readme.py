@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""results/deploy/README.md from the deploy results (called by scripts/deploy-results.sh)."""
+import json
+import os
+
+D = "results/deploy"
+
+
+def g(x, p=4):
+    return "–" if x is None else ("%." + str(p) + "g") % x
+
+
+def load(f):
+    return json.load(open(os.path.join(D, f)))
+
+
+rows = [("fl", "FL", "paired", 0.05), ("fl_grid", "FL", "grid", 0.01), ("sm", "SM (sat)", "paired", 1.0),
+        ("sm_grid", "SM (sat)", "grid", 0.001)]
+print("""# Compensators an engineer would deploy
+
+Made by `scripts/deploy-results.sh`. Every row is tuned with `ehstune --method cobyla
+configs/deploy/<name>.json` (2000 evaluations at most, 2 threads) **under two constraints**:
+chattering at most the study's heuristic set's (paired rules, as in the study, on the same plant)
+and effort at most 1.1 times its (`tuning.constraints`: `"chattering_max": "reference"`,
+`"effort_max": {"reference": 1.1}`). Free symmetry; the paired rows score each candidate by the
+median over 8 kv replicas (`tuning.replicas`), the grid rows on the nominal loop (not chaotic).
+**MSE is the median over 16 fresh kv perturbations** (|d| <= 1e-9, none used by the search;
+min–max beside it); "% of heuristic" divides it by the heuristic set's median on the same 16.
+The issue's targets are beside each row; they are not all reached.
+""")
+print("| preset | rules | how | MSE fresh median (m²) | fresh min–max (m²) | % of heuristic | target | heuristic MSE (m²) | "
+      "chattering tuned / heuristic (V/s) | effort tuned / heuristic (V²) | feasible | evaluations | wall time (s) | file |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+
+
+def row(ctl, rules, how, f, target, evals=None, wall=None):
+    d = load(f)
+    fr = d["fresh_perturbations"]
+    t, r = fr["tuned"]["mse"], fr["reference"]["mse"]
+    ratio = 100 * fr["tuned_ratio_to_reference"]
+    print("| %s | %s | %s | %s | %s–%s | %s %% | %s %% %s | %s | %s / %s | %s / %s | %s | %d | %s | `%s` |" % (
+        ctl, rules, how, g(t["median"]), g(t["min"], 3), g(t["max"], 3), g(ratio, 3), g(target, 3),
+        "(reached)" if ratio <= target else "(not reached)", g(r["median"]),
+        g(d["tuned"]["metrics"]["chattering"]), g(d["reference"]["metrics"]["chattering"]),
+        g(d["tuned"]["metrics"]["effort"]), g(d["reference"]["metrics"]["effort"]),
+        "yes" if d.get("feasible") else "**no**", evals if evals is not None else d["evaluations"],
+        g(wall if wall is not None else d["wall_time_s"], 3), f))
+
+
+unconstrained = {}
+for name, ctl, rules, target in rows:
+    if os.path.exists(os.path.join(D, name + ".cobyla.json")):
+        row(ctl, rules, "one tune", name + ".cobyla.json", target)
+    pf = os.path.join(D, name + ".front", "pareto.json")
+    if os.path.exists(pf):
+        f = json.load(open(pf))
+        unconstrained[name] = f["unconstrained"]
+        # The chain's point at the reference level; evaluations and time: the whole chain up to it.
+        for i, p in enumerate(f["points"]):
+            if p["level"] == f["reference_chattering"]:
+                docs = [load("%s.front/%s.cobyla.eps%d.json" % (name, name, k)) for k in range(i + 1)]
+                row(ctl, rules, "epsilon chain", "%s.front/%s.cobyla.eps%d.json" % (name, name, i), target,
+                    sum(x["evaluations"] for x in docs), sum(x["wall_time_s"] for x in docs))
+print("""
+"one tune": `ehstune --method cobyla configs/deploy/<name>.json`. "epsilon chain": the level at
+the heuristic set's chattering of `ehstune pareto configs/deploy/<name>.json --method cobyla
+--levels 6 --max-evals 300`, whose levels climb from the uncompensated loop, each warm-started
+from the one below (evaluations and time: the levels up to that one). Starting smooth and
+loosening the chattering limit step by step finds far better compensators than one constrained
+search from the start set, which stays in the basin of the start's switching pattern.
+""")
+print("Unconstrained (no chattering limit, effort limit kept; the fronts' top level): " + "; ".join(
+    "%s %s m² at %s V/s" % (k, g(u["fresh_mse_median"]), g(u["chattering"])) for k, u in unconstrained.items()) +
+    ". The old unconstrained headline (results below, 0.1–0.2 % of the heuristic MSE) paid 290–440 V/s "
+    "of chattering (FL) and 173–309 V/s (SM) for it.")
+print("""
+
+## The study: which freedom the plant needs
+
+Every combination tuned with COBYLA under the same two constraints (`configs/deploy/study.json`,
+`configs/deploy/study_zero.json`: 500 evaluations each, one thread per job; the reference is the
+heuristic set with paired rules throughout). Start "equal": the study's equal sets; "heuristic":
+its heuristic set (for grid rules: expanded over the grid); "outputs 0": the heuristic centres
+with every output 0, i.e. the uncompensated loop, which satisfies both constraints.
+""")
+print(open(os.path.join(D, "study.md")).read())
+print("""Free symmetry beats odd symmetry in every pair (the valve dead-zone, -0.1 V / +1.5 V, is not
+symmetric: an asymmetric set cancels its offset instead of switching around it). For FL the
+heuristic start is the best; for SM, whose rows all end on the effort limit, the smooth
+outputs-0 start. The min t-norm helps FL + paired (3.6 % against 8.4 % with product) and hurts
+SM. The deploy configs take the best row of each preset and rule base.
+
+The built-in defaults stay `symmetry: "odd"`, `replicas: 1` and no constraints: changing them
+would change what every existing config tunes to (tests pin the odd parameterization's 9 free
+values and the committed results' objectives). `configs/deploy/*.json` carry the chosen
+settings, so `ehstune --method cobyla configs/deploy/fl.json` gives the row above.
+
+## Fronts (epsilon-constraint)
+
+`ehstune pareto configs/deploy/<name>.json --method cobyla --levels 6 --max-evals 300`: the MSE
+minimized under chattering <= each level (effort limit kept), levels evenly spaced from the
+uncompensated loop to the unconstrained optimum plus the heuristic set's chattering, each level
+warm-started from the one below. Full tables: `<name>.front/pareto.md`.
+""")
+for name, ctl, rules, _ in rows:
+    try:
+        f = load(name + ".front/pareto.json")
+    except FileNotFoundError:
+        continue
+    pts = f["points"]
+    print("- **%s, %s**: " % (ctl, rules) + "; ".join(
+        "%s V/s: %s m²" % (g(p["chattering"]), g(p["fresh_mse_median"], 3)) for p in pts) +
+        " (reference chattering %s V/s)" % g(f["reference_chattering"]))

@@ -12,7 +12,9 @@ mkdir -p results/deploy
 "$E" batch configs/deploy/study.json --force --quiet
 "$E" batch configs/deploy/study_zero.json --force --quiet
 for c in fl fl_grid sm sm_grid; do
-  "$E" --method cobyla configs/deploy/$c.json --out results/deploy/$c.cobyla.json --threads 2 --quiet
+  # fl reaches its limit through 5 warm-started levels (tuning.continuation), 300 evaluations each
+  evals=2000; [ $c = fl ] && evals=300
+  "$E" --method cobyla configs/deploy/$c.json --max-evals $evals --out results/deploy/$c.cobyla.json --threads 2 --quiet
   "$E" pareto configs/deploy/$c.json --method cobyla --levels 6 --max-evals 300 --out-dir results/deploy/$c.front \
        --threads 2 --quiet > /dev/null
 done

@@ -18,8 +18,8 @@ rows = [("fl", "FL", "paired", 0.05), ("fl_grid", "FL", "grid", 0.01), ("sm", "S
         ("sm_grid", "SM (sat)", "grid", 0.001)]
 print("""# Compensators an engineer would deploy
 
-Made by `scripts/deploy-results.sh`. Every row is tuned with `ehstune --method cobyla
-configs/deploy/<name>.json` (2000 evaluations at most, 2 threads) **under two constraints**:
+Made by `scripts/deploy-results.sh`. Every row is tuned with COBYLA from `configs/deploy/<name>.json`
+(2 threads) **under two constraints**:
 chattering at most the study's heuristic set's (paired rules, as in the study, on the same plant)
 and effort at most 1.1 times its (`tuning.constraints`: `"chattering_max": "reference"`,
 `"effort_max": {"reference": 1.1}`). Free symmetry; the paired rows score each candidate by the
@@ -29,7 +29,7 @@ min–max beside it); "% of heuristic" divides it by the heuristic set's median 
 The issue's targets are beside each row; they are not all reached.
 """)
 print("| preset | rules | how | MSE fresh median (m²) | fresh min–max (m²) | % of heuristic | target | heuristic MSE (m²) | "
-      "chattering tuned / heuristic (V/s) | effort tuned / heuristic (V²) | feasible | evaluations | wall time (s) | file |")
+      "chattering tuned / heuristic (V/s) | effort tuned / heuristic (V²) | feasible | evaluations | wall time (s) | file (results/deploy/) |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
 
@@ -62,17 +62,26 @@ for name, ctl, rules, target in rows:
                 row(ctl, rules, "epsilon chain", "%s.front/%s.cobyla.eps%d.json" % (name, name, i), target,
                     sum(x["evaluations"] for x in docs), sum(x["wall_time_s"] for x in docs))
 print("""
-"one tune": `ehstune --method cobyla configs/deploy/<name>.json`. "epsilon chain": the level at
+"one tune": `ehstune --method cobyla configs/deploy/<name>.json` (2000 evaluations at most); for
+FL + paired rules `ehstune --method cobyla configs/deploy/fl.json --max-evals 300`, whose config
+reaches the chattering limit through 5 warm-started levels from the uncompensated loop
+(`tuning.continuation: 6`, 300 evaluations each). "epsilon chain": the level at
 the heuristic set's chattering of `ehstune pareto configs/deploy/<name>.json --method cobyla
 --levels 6 --max-evals 300`, whose levels climb from the uncompensated loop, each warm-started
-from the one below (evaluations and time: the levels up to that one). Starting smooth and
-loosening the chattering limit step by step finds far better compensators than one constrained
-search from the start set, which stays in the basin of the start's switching pattern.
+from the one below (evaluations and time: the levels up to that one). For FL + paired rules,
+starting smooth and loosening the chattering limit step by step finds a far better compensator
+than one constrained search from the start set (0.05 % against 3.6 % of the heuristic MSE, the
+study table below), which stays in the basin of the start's switching pattern; for SM, whose
+searches all end on the effort limit, one search is better. Wall times: the 2-core machine
+shared with four other jobs (load 8). Fresh median against nominal: within 0.5 % for every
+"one tune" row (the FL + paired deploy point's 16 fresh MSEs span 0.0003 %: not a lucky rounding
+path), 2.3 % for the FL chain point (its fresh min–max spans 10 %, stated beside it).
 """)
-print("Unconstrained (no chattering limit, effort limit kept; the fronts' top level): " + "; ".join(
+print("One COBYLA search without a chattering limit (effort limit kept; the fronts' top level) ends at: " + "; ".join(
     "%s %s m² at %s V/s" % (k, g(u["fresh_mse_median"]), g(u["chattering"])) for k, u in unconstrained.items()) +
-    ". The old unconstrained headline (results below, 0.1–0.2 % of the heuristic MSE) paid 290–440 V/s "
-    "of chattering (FL) and 173–309 V/s (SM) for it.")
+    ". Under the effort limit that is no better than the constrained points (a local search); the old "
+    "unconstrained headline (results below, 0.1–0.2 % of the heuristic MSE, no effort limit) paid 290–440 V/s "
+    "of chattering (FL) and 173–309 V/s (SM) and 20–45 % more effort for it.")
 print("""
 
 ## The study: which freedom the plant needs

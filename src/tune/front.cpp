@@ -53,6 +53,7 @@ nlohmann::json epsilon_front(const Config& c0, const FrontOptions& o) {
                       "front, whose lowest level starts from the outputs at 0)");
   Config base = c0;
   base.tuning.chattering_max = {};
+  base.tuning.continuation = 0;  // the levels are the continuation
   const Parameterization par(*base.fuzzy, base.tuning, base.file);
   // The levels start from other sets than the config's: keep the bounds the config's start gives.
   for (const auto& b : par.blocks()) {

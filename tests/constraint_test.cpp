@@ -168,7 +168,11 @@ TEST(Constraints, ContinuationClimbsFromTheUncompensatedLoopToTheLimit) {
   EXPECT_DOUBLE_EQ(steps[0]["level"].get<double>(), c0 + 0.5 * (limit - c0));
   EXPECT_EQ(steps[1]["level"].get<double>(), limit);
   EXPECT_LE(steps[0]["chattering"].get<double>(), steps[0]["level"].get<double>() * (1 + 1e-9));
-  // Each level starts from the one below, so the MSE only falls.
+  // Each level starts from the one below: the last search's first evaluation is the previous
+  // level's result (feasible for it), so the MSE only falls.
+  ASSERT_GE(d["history"].size(), 1u);
+  EXPECT_EQ(d["history"][0][0], 1);
+  EXPECT_EQ(d["history"][0][1].get<double>(), steps[0]["mse"].get<double>());
   EXPECT_LE(steps[1]["mse"].get<double>(), steps[0]["mse"].get<double>());
   EXPECT_EQ(d["evaluations"].get<long>(), steps[0]["evaluations"].get<long>() + steps[1]["evaluations"].get<long>());
   ASSERT_TRUE(d["feasible"].get<bool>());

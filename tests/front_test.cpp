@@ -66,4 +66,10 @@ TEST(Front, EpsilonFrontIsMonotoneNonDominatedSpansTheRangeAndCoversTheReference
   EXPECT_LT(pts.back()["mse"].get<double>(), 0.01 * pts.front()["mse"].get<double>());
 }
 
+TEST(Front, CeresMethodsAreRefusedBeforeAnyWork) {
+  ehs::FrontOptions o;
+  o.tune.method = "ceres-lm";
+  EXPECT_THROW(ehs::epsilon_front(ehs::load_config(paper("sm_sat_equal.json")), o), ehs::ConfigError);
+}
+
 }  // namespace

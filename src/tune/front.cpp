@@ -47,6 +47,9 @@ nlohmann::json point_of(const nlohmann::json& d, double level) {
 
 nlohmann::json epsilon_front(const Config& c0, const FrontOptions& o) {
   check_tunable(c0, o.tune.method);
+  if (o.tune.method.rfind("ceres", 0) == 0)
+    throw ConfigError("--method: \"" + o.tune.method + "\" cannot honour the chattering levels of an epsilon front "
+                      "(expected an NLopt method, e.g. cobyla)");
   if (o.levels < 2) throw ConfigError("--levels: is " + std::to_string(o.levels) + " (expected an integer >= 2)");
   if (!c0.tuning.free_outputs)
     throw ConfigError(c0.file + ": /tuning/free: leaves the outputs fixed (expected \"outputs\" free for an epsilon "

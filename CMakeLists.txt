@@ -76,8 +76,14 @@ add_library(ehs_dakota src/dakota/params.cpp src/dakota/driver.cpp)
 add_library(ehs::dakota ALIAS ehs_dakota)
 target_link_libraries(ehs_dakota PUBLIC ehs::tune)
 
+# --- identification: the plant fitted to measured records (Ceres, autodiff through plant.hpp) ---
+add_library(ehs_identify src/identify/data.cpp src/identify/identify.cpp)
+add_library(ehs::identify ALIAS ehs_identify)
+target_link_libraries(ehs_identify PUBLIC ehs::ehs PRIVATE Ceres::ceres Eigen3::Eigen)
+
 # --- CLI: a thin main over the libraries ---
-add_executable(ehstune src/cli/main.cpp)
+add_executable(ehstune src/cli/main.cpp src/cli/identify_command.cpp)
+target_link_libraries(ehstune PRIVATE ehs::identify)
 target_link_libraries(ehstune PRIVATE ehs::tune ehs::batch ehs::sweep CLI11::CLI11)
 target_link_libraries(ehstune PRIVATE ehs::report)  # `ehstune report` / `ehstune export`
 target_link_libraries(ehstune PRIVATE ehs::dakota)  # `ehstune dakota-driver`

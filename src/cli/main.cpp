@@ -29,6 +29,7 @@
 #include "ehs/sweep/sweep.hpp"
 #include "ehs/tune/summary.hpp"
 #include "ehs/tune/tuner.hpp"
+#include "identify_command.hpp"
 
 #ifdef EHS_WITH_MPI
 #include "ehs/mpi/farm.hpp"
@@ -882,6 +883,9 @@ int run(int argc, char** argv) {
   dakota->add_option("--threads", dakota_args.driver.threads, "Threads per driver run (Dakota runs the evaluations concurrently)")->check(CLI::PositiveNumber)->capture_default_str();
   dakota->add_option("--on-divergence", dakota_on_divergence, "fail: write FAIL for Dakota's failure_capture; penalty: write the values")->check(CLI::IsMember({"fail", "penalty"}))->capture_default_str();
 
+  ehs::cli::IdentifyArgs identify_args;
+  auto* identify = ehs::cli::add_identify_command(app, identify_args);
+
   int mpi_rank = 0;
 #ifdef EHS_WITH_MPI
   if (g_mpi) mpi_rank = g_mpi->rank();
@@ -902,6 +906,7 @@ int run(int argc, char** argv) {
     if (*batch) return cmd_batch(batch_args);
     if (*pareto) return cmd_pareto(pareto_args);
     if (*sweep) return cmd_sweep(sweep_args);
+    if (*identify) return ehs::cli::run_identify(identify_args);
     if (*dakota) {
       dakota_args.driver.fail_on_divergence = dakota_on_divergence == "fail";
       return ehs::dakota::run(dakota_args, std::cout, std::cerr);

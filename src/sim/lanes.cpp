@@ -198,8 +198,10 @@ void simulate_lanes(const SimSpec* const* specs, const TskCompensator<double>* c
   const SimSpec& s0 = *specs[0];
   for (int l = 1; l < n; ++l)
     if (!lane_compatible(s0, *specs[l])) throw std::invalid_argument("simulate_lanes: lanes differ in timing");
-  if (n == 1) {  // one lane costs as much as eight (they run in lockstep): the scalar loop is faster
-    out[0] = simulate_metrics(*specs[0], fuzzy[0]);
+  bool standard = true;  // the vector plant is the study's plant: friction or valve dynamics run scalar
+  for (int l = 0; l < n; ++l) standard = standard && standard_plant(specs[l]->plant);
+  if (n == 1 || !standard) {  // one lane costs as much as eight (they run in lockstep): the scalar loop is faster
+    for (int l = 0; l < n; ++l) out[l] = simulate_metrics(*specs[l], fuzzy[l]);
     return;
   }
   const LaneOps& ops = detail::lane_ops(chosen_ops().load(std::memory_order_relaxed));

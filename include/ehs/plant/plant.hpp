@@ -8,6 +8,18 @@
 ///     a2 = Bt/Mt + 4*beta*Ctp/Vt
 ///     PL = (Mt*x'' + Bt*x' + Ks*x)/Ap
 ///     b  = 4*beta*Ap/(Vt*Mt) * Cd*w*kv * sqrt(max(0, Ps(t) - sgn(v)*PL)/rho)
+///
+/// Two terms real rigs show, both off by default (the study's plant is the one above):
+/// - Coulomb friction Ff = Fc*tanh(x'/wf) (smoothed over the velocity width wf so the model
+///   stays differentiable). It enters the force balance Mt*x'' + Bt*x' + Ks*x + Ff = Ap*PL, so
+///     PL    = (Mt*x'' + Bt*x' + Ks*x + Ff)/Ap
+///     x''' += -4*beta*Ctp/(Vt*Mt) * Ff - Fc/(wf*Mt) * (1 - tanh^2(x'/wf)) * x''
+/// - First-order valve dynamics with time constant tau: the spool s (in volts of command)
+///   follows s' = (sat(u) - s)/tau and the dead-zone acts on the spool, v = DZ(s). With u held
+///   over a plant step the spool is integrated exactly, s(t0 + h) = sat(u) + (s(t0) - sat(u))*e^(-h/tau),
+///   and the RK4 stages see v at t0, t0 + dt/2 and t0 + dt.
+/// The parameters are templated on their scalar S (double, or ceres::Jet when `ehstune identify`
+/// differentiates the trajectory with respect to them); the state on its scalar T.
 
 #include <array>
 #include <cstdint>
@@ -17,12 +29,14 @@
 namespace ehs {
 
 /// Non-symmetric dead-zone of the valve, volts (docs/MODEL.md section 1, step 2).
-struct DeadZone {
-  double delta_l = -0.1;  ///< left break point, V
-  double delta_r = 1.5;   ///< right break point, V
-  double m_l = 1.0;       ///< left slope
-  double m_r = 1.0;       ///< right slope
+template <class S>
+struct BasicDeadZone {
+  S delta_l{-0.1};  ///< left break point, V
+  S delta_r{1.5};   ///< right break point, V
+  S m_l{1.0};       ///< left slope
+  S m_r{1.0};       ///< right slope
 };
+using DeadZone = BasicDeadZone<double>;
 
 enum class FluctuationProfile { none, constant, sine, random };
 
@@ -37,39 +51,83 @@ struct SupplyFluctuation {
 };
 
 /// Physical parameters. Defaults: docs/MODEL.md table with the paper presets.
-struct PlantParams {
-  double Mt = 250.0;     ///< total moving mass, kg
-  double Vt = 6e-5;      ///< total actuator volume, m^3
-  double Ap = 3e-4;      ///< piston area, m^2
-  double Ks = 75.0;      ///< load spring, N/m
-  double Bt = 100.0;     ///< viscous friction, N s/m
-  double beta = 7e8;     ///< effective bulk modulus, Pa
-  double Ctp = 2e-12;    ///< total leakage coefficient, m^3/(s Pa)
-  double Cd = 0.6;       ///< discharge coefficient
-  double w = 2.5e-2;     ///< orifice area gradient, m
-  double rho = 850.0;    ///< oil density, kg/m^3
-  double Ps = 7e6;       ///< nominal supply pressure Ps_hat, Pa
-  double kv = 3e-6;      ///< valve gain, m/V
-  double u_max = 6.0;    ///< voltage limit, V
-  DeadZone dead_zone;
+template <class S>
+struct BasicPlantParams {
+  S Mt{250.0};     ///< total moving mass, kg
+  S Vt{6e-5};      ///< total actuator volume, m^3
+  S Ap{3e-4};      ///< piston area, m^2
+  S Ks{75.0};      ///< load spring, N/m
+  S Bt{100.0};     ///< viscous friction, N s/m
+  S beta{7e8};     ///< effective bulk modulus, Pa
+  S Ctp{2e-12};    ///< total leakage coefficient, m^3/(s Pa)
+  S Cd{0.6};       ///< discharge coefficient
+  S w{2.5e-2};     ///< orifice area gradient, m
+  S rho{850.0};    ///< oil density, kg/m^3
+  S Ps{7e6};       ///< nominal supply pressure Ps_hat, Pa
+  S kv{3e-6};      ///< valve gain, m/V
+  double u_max = 6.0;  ///< voltage limit, V
+  BasicDeadZone<S> dead_zone;
   SupplyFluctuation supply;
+  S valve_time_constant_s{0.0};             ///< tau of the first-order valve, s (0 = ideal valve)
+  S coulomb_friction_N{0.0};                ///< Coulomb friction force Fc, N (0 = none)
+  double coulomb_friction_width_mps = 1e-3;  ///< smoothing width wf of tanh(x'/wf), m/s
 };
+using PlantParams = BasicPlantParams<double>;
 
-/// Coefficients derived once from PlantParams.
-struct PlantCoefficients {
-  double a0 = 0, a1 = 0, a2 = 0;
-  double b_gain = 0;   ///< 4*beta*Ap/(Vt*Mt) * Cd*w*kv / sqrt(rho): b = b_gain*sqrt(max(0, Ps - sgn*PL))
-  double inv_Ap = 0;
+/// The parameters in another scalar (identification: double to ceres::Jet).
+template <class S>
+BasicPlantParams<S> plant_as(const PlantParams& p) {
+  BasicPlantParams<S> q;
+  q.Mt = S(p.Mt), q.Vt = S(p.Vt), q.Ap = S(p.Ap), q.Ks = S(p.Ks), q.Bt = S(p.Bt), q.beta = S(p.beta);
+  q.Ctp = S(p.Ctp), q.Cd = S(p.Cd), q.w = S(p.w), q.rho = S(p.rho), q.Ps = S(p.Ps), q.kv = S(p.kv);
+  q.u_max = p.u_max;
+  q.dead_zone = {S(p.dead_zone.delta_l), S(p.dead_zone.delta_r), S(p.dead_zone.m_l), S(p.dead_zone.m_r)};
+  q.supply = p.supply;
+  q.valve_time_constant_s = S(p.valve_time_constant_s);
+  q.coulomb_friction_N = S(p.coulomb_friction_N);
+  q.coulomb_friction_width_mps = p.coulomb_friction_width_mps;
+  return q;
+}
+
+/// Coefficients derived once from the parameters.
+template <class S>
+struct BasicPlantCoefficients {
+  S a0{0.0}, a1{0.0}, a2{0.0};
+  S b_gain{0.0};  ///< 4*beta*Ap/(Vt*Mt) * Cd*w*kv / sqrt(rho): b = b_gain*sqrt(max(0, Ps - sgn*PL))
+  S inv_Ap{0.0};
+  bool friction = false;  ///< the Coulomb term is on (then Fc, f0, f1 and inv_wf are used)
+  S Fc{0.0};               ///< Coulomb force, N
+  S f0{0.0};               ///< 4*beta*Ctp/(Vt*Mt)
+  S f1{0.0};               ///< Fc/(wf*Mt)
+  double inv_wf = 0;      ///< 1/wf
 };
+using PlantCoefficients = BasicPlantCoefficients<double>;
 
-inline PlantCoefficients coefficients(const PlantParams& p) {
-  PlantCoefficients c;
-  const double vm = p.Vt * p.Mt;
+/// True when the plant has none of the optional terms (the study's plant).
+template <class S>
+bool standard_plant(const BasicPlantParams<S>& p) {
+  return !(value_of(p.valve_time_constant_s) > 0.0) && value_of(p.coulomb_friction_N) == 0.0;
+}
+
+/// `force_friction` keeps the Coulomb term on at Fc = 0 (identification, where Fc is a free
+/// parameter whose derivative must exist at a start of 0).
+template <class S>
+BasicPlantCoefficients<S> coefficients(const BasicPlantParams<S>& p, bool force_friction = false) {
+  using std::sqrt;
+  BasicPlantCoefficients<S> c;
+  const S vm = p.Vt * p.Mt;
   c.a0 = 4.0 * p.beta * p.Ctp * p.Ks / vm;
   c.a1 = p.Ks / p.Mt + 4.0 * p.beta * p.Ap * p.Ap / vm + 4.0 * p.beta * p.Ctp * p.Bt / vm;
   c.a2 = p.Bt / p.Mt + 4.0 * p.beta * p.Ctp / p.Vt;
-  c.b_gain = 4.0 * p.beta * p.Ap / vm * p.Cd * p.w * p.kv / std::sqrt(p.rho);
+  c.b_gain = 4.0 * p.beta * p.Ap / vm * p.Cd * p.w * p.kv / sqrt(p.rho);
   c.inv_Ap = 1.0 / p.Ap;
+  c.friction = force_friction || value_of(p.coulomb_friction_N) != 0.0;
+  if (c.friction) {
+    c.Fc = p.coulomb_friction_N;
+    c.f0 = 4.0 * p.beta * p.Ctp / vm;
+    c.inv_wf = 1.0 / p.coulomb_friction_width_mps;
+    c.f1 = p.coulomb_friction_N * c.inv_wf / p.Mt;
+  }
   return c;
 }
 
@@ -82,10 +140,10 @@ T saturate(const T& u, double u_max) {
 }
 
 /// DZ(u): m_r*(u - delta_r) above delta_r, m_l*(u - delta_l) below delta_l, 0 between.
-template <class T>
-T dead_zone(const T& u, const DeadZone& dz) {
-  if (value_of(u) >= dz.delta_r) return dz.m_r * (u - dz.delta_r);
-  if (value_of(u) <= dz.delta_l) return dz.m_l * (u - dz.delta_l);
+template <class T, class S>
+T dead_zone(const T& u, const BasicDeadZone<S>& dz) {
+  if (value_of(u) >= value_of(dz.delta_r)) return dz.m_r * (u - dz.delta_r);
+  if (value_of(u) <= value_of(dz.delta_l)) return dz.m_l * (u - dz.delta_l);
   return T(0.0);
 }
 
@@ -116,16 +174,16 @@ inline double supply_eps(const SupplyFluctuation& f, double t) {
 }
 
 /// Load pressure PL = (Mt*x'' + Bt*x' + Ks*x)/Ap, Pa.
-template <class T>
-T load_pressure(const PlantParams& p, const PlantCoefficients& c, const T& x, const T& xd, const T& xdd) {
+template <class T, class S>
+T load_pressure(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, const T& x, const T& xd, const T& xdd) {
   return (p.Mt * xdd + p.Bt * xd + p.Ks * x) * c.inv_Ap;
 }
 
 /// Orifice input gain b at supply pressure `ps` for a valve command of sign `s`:
 /// b_gain*sqrt(max(0, ps - s*PL)). Never takes the root of a negative number; at an exactly
 /// closed orifice it returns a constant 0 (no infinite derivative).
-template <class T>
-T input_gain(const PlantCoefficients& c, double ps, double s, const T& PL) {
+template <class T, class S>
+T input_gain(const BasicPlantCoefficients<S>& c, double ps, double s, const T& PL) {
   using std::sqrt;
   const T dp = ps - s * PL;
   if (!(value_of(dp) > 0.0)) return T(0.0);
@@ -136,35 +194,75 @@ T input_gain(const PlantCoefficients& c, double ps, double s, const T& PL) {
 template <class T>
 using PlantState = std::array<T, 3>;
 
-/// dX/dt of the true plant for an effective valve command v (constant over the step).
-template <class T>
-inline PlantState<T> plant_rhs(const PlantParams& p, const PlantCoefficients& c, const PlantState<T>& X,
-                        const T& v, double ps) {
-  const T PL = load_pressure(p, c, X[0], X[1], X[2]);
-  const T b = input_gain(c, ps, sgn(v), PL);
-  return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v};
+/// The plant's load pressure with its Coulomb term, PL = (Mt*x'' + Bt*x' + Ks*x + Ff)/Ap, Pa.
+template <class T, class S>
+T plant_load_pressure(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, const PlantState<T>& X) {
+  using std::tanh;
+  if (!c.friction) return load_pressure(p, c, X[0], X[1], X[2]);
+  return load_pressure(p, c, X[0], X[1], X[2]) + c.Fc * tanh(X[1] * c.inv_wf) * c.inv_Ap;
 }
 
-/// One classic RK4 step of length dt from time t. (inline + unrolled: at -O2 GCC otherwise keeps
-/// the 3-element loops rolled and spills every stage through the stack, ~0.7x the speed;
-/// docs/performance.md.) `ps0`, `psh`, `ps1` are the supply pressure
-/// at t, t + dt/2 and t + dt (evaluated by the caller, once per distinct stage time).
-template <class T>
-inline void rk4_step(const PlantParams& p, const PlantCoefficients& c, PlantState<T>& X, const T& v, double dt,
-              double ps0, double psh, double ps1) {
-  const PlantState<T> k1 = plant_rhs(p, c, X, v, ps0);
+/// dX/dt of the true plant for an effective valve command v (constant over the stage).
+template <class T, class S>
+inline PlantState<T> plant_rhs(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, const PlantState<T>& X,
+                               const T& v, double ps) {
+  if (!c.friction) {
+    const T PL = load_pressure(p, c, X[0], X[1], X[2]);
+    const T b = input_gain(c, ps, sgn(v), PL);
+    return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v};
+  }
+  using std::tanh;
+  const T th = tanh(X[1] * c.inv_wf);
+  const T Ff = c.Fc * th;
+  const T PL = load_pressure(p, c, X[0], X[1], X[2]) + Ff * c.inv_Ap;  // = plant_load_pressure()
+  const T b = input_gain(c, ps, sgn(v), PL);
+  return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v - c.f0 * Ff - c.f1 * (1.0 - th * th) * X[2]};
+}
+
+/// One classic RK4 step of length dt from time t, the effective valve command being v0, vh and
+/// v1 at t, t + dt/2 and t + dt (all equal for an ideal valve). (inline + unrolled: at -O2 GCC
+/// otherwise keeps the 3-element loops rolled and spills every stage through the stack, ~0.7x
+/// the speed; docs/performance.md.) `ps0`, `psh`, `ps1` are the supply pressure at the same
+/// times (evaluated by the caller, once per distinct stage time).
+template <class T, class S>
+inline void rk4_step(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v0,
+                     const T& vh, const T& v1, double dt, double ps0, double psh, double ps1) {
+  const PlantState<T> k1 = plant_rhs(p, c, X, v0, ps0);
   PlantState<T> Y;
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) Y[i] = X[i] + (0.5 * dt) * k1[i];
-  const PlantState<T> k2 = plant_rhs(p, c, Y, v, psh);
+  const PlantState<T> k2 = plant_rhs(p, c, Y, vh, psh);
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) Y[i] = X[i] + (0.5 * dt) * k2[i];
-  const PlantState<T> k3 = plant_rhs(p, c, Y, v, psh);
+  const PlantState<T> k3 = plant_rhs(p, c, Y, vh, psh);
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) Y[i] = X[i] + dt * k3[i];
-  const PlantState<T> k4 = plant_rhs(p, c, Y, v, ps1);
+  const PlantState<T> k4 = plant_rhs(p, c, Y, v1, ps1);
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) X[i] = X[i] + (dt / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+}
+
+/// rk4_step() with an ideal valve: v constant over the step.
+template <class T, class S>
+inline void rk4_step(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v,
+                     double dt, double ps0, double psh, double ps1) {
+  rk4_step(p, c, X, v, v, v, dt, ps0, psh, ps1);
+}
+
+/// The effective valve commands at the three RK4 stage times of one plant step with a
+/// first-order valve: the spool, at its exact solution for the held command `usat`, through the
+/// dead-zone. `eh` = e^(-dt/(2 tau)), `e1` = e^(-dt/tau); `spool` advances to the step's end.
+template <class T>
+struct ValveStages {
+  T v0, vh, v1;
+};
+template <class T, class S>
+inline ValveStages<T> valve_stages(const BasicDeadZone<S>& dz, T& spool, const T& usat, const S& eh, const S& e1) {
+  const T sh = usat + (spool - usat) * eh;
+  const T s1 = usat + (spool - usat) * e1;
+  ValveStages<T> r{dead_zone(spool, dz), dead_zone(sh, dz), dead_zone(s1, dz)};
+  spool = s1;
+  return r;
 }
 
 }  // namespace ehs

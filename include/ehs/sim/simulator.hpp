@@ -72,7 +72,7 @@ struct Sample {
   const T& e;
   const T& de;
   const T& u;       ///< commanded, before saturation
-  const T& v;       ///< effective valve command DZ(sat(u))
+  const T& v;       ///< effective valve command DZ(sat(u)) (with a first-order valve: its steady state)
   double ps;        ///< supply pressure at t_k, Pa
   bool in_window;   ///< t_start <= t_k
 };
@@ -107,6 +107,11 @@ Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&&
     tab = nullptr;
 
   PlantState<T> X{T(0.0), T(0.0), T(0.0)};
+  // First-order valve (plant.hpp): the spool starts at rest; e^(-dt/(2 tau)), e^(-dt/tau).
+  const double tau = spec.plant.valve_time_constant_s;
+  const bool valve = tau > 0.0;
+  const double eh = valve ? std::exp(-0.5 * dt / tau) : 0.0, e1 = valve ? std::exp(-dt / tau) : 0.0;
+  T spool = T(0.0);
   MetricsAccumulator acc(tc);
   double ps0 = tab ? tab->ps[0] : supply_pressure(spec.plant, 0.0);
   std::size_t n = 0;  // plant step index
@@ -140,7 +145,12 @@ Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&&
         psh = supply_pressure(spec.plant, static_cast<double>(n) * dt + 0.5 * dt);
         ps1 = supply_pressure(spec.plant, static_cast<double>(n + 1) * dt);
       }
-      rk4_step(spec.plant, pc, X, v, dt, ps0, psh, ps1);
+      if (valve) {
+        const ValveStages<T> vs = valve_stages(spec.plant.dead_zone, spool, usat, eh, e1);
+        rk4_step(spec.plant, pc, X, vs.v0, vs.vh, vs.v1, dt, ps0, psh, ps1);
+      } else {
+        rk4_step(spec.plant, pc, X, v, dt, ps0, psh, ps1);
+      }
       ps0 = ps1;
     }
   }

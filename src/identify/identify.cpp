@@ -1,0 +1,779 @@
+#include "ehs/identify/identify.hpp"
+
+#include <ceres/ceres.h>
+#include <omp.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "ehs/config/scenarios.hpp"
+#include "ehs/core/format.hpp"
+#include "ehs/plant/plant.hpp"
+
+namespace ehs {
+
+// --- the parameter table ---
+
+const std::vector<IdentifiableParameter>& identifiable_parameters() {
+  static const std::vector<IdentifiableParameter> t = {
+      {"Mt", "kg", 1e-3, 1e7, 1.0, 0.0},
+      {"Vt", "m^3", 1e-9, 10.0, 1e-5, 0.0},
+      {"Ap", "m^2", 1e-8, 10.0, 1e-4, 0.0},
+      {"Ks", "N/m", 0.0, 1e10, 100.0, 0.0},
+      {"Bt", "N s/m", 0.0, 1e9, 100.0, 0.0},
+      {"beta", "Pa", 1e6, 1e11, 1e8, 0.0},
+      {"Ctp", "m^3/(s Pa)", 0.0, 1e-6, 1e-12, 0.0},
+      {"Cd", "", 1e-3, 1.0, 0.6, 0.0},
+      {"w", "m", 1e-6, 10.0, 1e-2, 0.0},
+      {"kv", "m/V", 1e-10, 1e-1, 1e-6, 0.0},
+      {"dead_zone.delta_l", "V", -1000.0, 1000.0, 1.0, 0.0},
+      {"dead_zone.delta_r", "V", -1000.0, 1000.0, 1.0, 0.0},
+      {"dead_zone.m_l", "", 1e-3, 1e3, 1.0, 0.0},
+      {"dead_zone.m_r", "", 1e-3, 1e3, 1.0, 0.0},
+      {"valve_time_constant_s", "s", 1e-5, 10.0, 1e-2, 5e-3},
+      {"coulomb_friction_N", "N", 0.0, 1e8, 10.0, 0.0},
+  };
+  return t;
+}
+
+namespace {
+
+template <class S>
+S& param_ref(BasicPlantParams<S>& p, int i) {
+  switch (i) {
+    case 0: return p.Mt;
+    case 1: return p.Vt;
+    case 2: return p.Ap;
+    case 3: return p.Ks;
+    case 4: return p.Bt;
+    case 5: return p.beta;
+    case 6: return p.Ctp;
+    case 7: return p.Cd;
+    case 8: return p.w;
+    case 9: return p.kv;
+    case 10: return p.dead_zone.delta_l;
+    case 11: return p.dead_zone.delta_r;
+    case 12: return p.dead_zone.m_l;
+    case 13: return p.dead_zone.m_r;
+    case 14: return p.valve_time_constant_s;
+    default: return p.coulomb_friction_N;
+  }
+}
+
+template <class S>
+S param_value(const BasicPlantParams<S>& p, int i) {
+  return param_ref(const_cast<BasicPlantParams<S>&>(p), i);
+}
+
+int param_index(const std::string& name) {
+  const auto& t = identifiable_parameters();
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (name == t[i].name) return static_cast<int>(i);
+  return -1;
+}
+
+constexpr int kX = 0, kV = 1, kPL = 2;
+const char* const kChannel[3] = {"x", "v", "PL"};
+const char* const kChannelUnit[3] = {"m", "m/s", "Pa"};
+
+/// One contiguous piece of a record, simulated from its own initial state.
+struct Segment {
+  const Record* rec;
+  std::size_t i0, i1;  ///< samples [i0, i1)
+  std::array<double, 4> init;  ///< [x, x', x'', spool]
+};
+
+/// Everything the residuals need besides the parameters (read-only while solving).
+struct Model {
+  PlantParams base;
+  std::vector<int> active;      ///< parameter indices searched (theta[k] <-> active[k])
+  std::vector<double> p0, scale;  ///< per table index (only free ones used)
+  bool friction = false, valve = false;
+  InputHold hold = InputHold::zero_order;
+  double dt = 1e-3;
+  std::array<double, 3> sigma{1e-6, 1e-4, 1e4};
+  int n_state() const { return valve ? 4 : 3; }
+
+  template <class T>
+  BasicPlantParams<T> params(const T* theta) const {
+    BasicPlantParams<T> p = plant_as<T>(base);
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const int i = active[k];
+      param_ref(p, i) = T(p0[static_cast<std::size_t>(i)]) + scale[static_cast<std::size_t>(i)] * theta[k];
+    }
+    return p;
+  }
+
+  double supply(const Record& r, std::size_t i, double frac) const {
+    if (r.Ps.empty()) return supply_pressure(base, r.t[i] + frac * (r.t[i + 1] - r.t[i]));
+    return r.Ps[i] + frac * (r.Ps[i + 1] - r.Ps[i]);
+  }
+
+  /// Integrates segment s with parameters p from state `init`; calls out(i, X) at every sample.
+  template <class T, class Out>
+  void run(const Segment& s, const BasicPlantParams<T>& p, const T* init, Out&& out) const {
+    using std::exp;
+    const BasicPlantCoefficients<T> c = coefficients(p, friction);
+    PlantState<T> X{init[0], init[1], init[2]};
+    T spool = valve ? init[3] : T(0.0);
+    const Record& r = *s.rec;
+    T eh(0.0), e1(0.0);
+    double hs_last = -1.0;
+    for (std::size_t i = s.i0; i < s.i1; ++i) {
+      out(i, X);
+      if (i + 1 == s.i1) break;
+      const double h = r.t[i + 1] - r.t[i];
+      const int m = std::max(1, static_cast<int>(std::lround(h / dt)));
+      const double hs = h / m;
+      const double ua = saturate(r.u[i], p.u_max);
+      const double ub = hold == InputHold::linear ? saturate(r.u[i + 1], p.u_max) : ua;
+      if (valve && hs != hs_last) {  // uniform records: once per segment
+        eh = exp(-0.5 * hs / p.valve_time_constant_s);
+        e1 = exp(-hs / p.valve_time_constant_s);
+        hs_last = hs;
+      }
+      for (int j = 0; j < m; ++j) {
+        const double f0 = double(j) / m, fh = (j + 0.5) / m, f1 = double(j + 1) / m;
+        const double ps0 = supply(r, i, f0), psh = supply(r, i, fh), ps1 = supply(r, i, f1);
+        const double u0 = ua + f0 * (ub - ua), u1 = ua + f1 * (ub - ua);
+        if (!valve) {
+          if (hold == InputHold::zero_order) {
+            const T v = dead_zone(T(ua), p.dead_zone);
+            rk4_step(p, c, X, v, hs, ps0, psh, ps1);
+          } else {
+            const double uh = ua + fh * (ub - ua);
+            rk4_step(p, c, X, dead_zone(T(u0), p.dead_zone), dead_zone(T(uh), p.dead_zone),
+                     dead_zone(T(u1), p.dead_zone), hs, ps0, psh, ps1);
+          }
+        } else if (hold == InputHold::zero_order) {
+          const ValveStages<T> vs = valve_stages(p.dead_zone, spool, T(ua), eh, e1);
+          rk4_step(p, c, X, vs.v0, vs.vh, vs.v1, hs, ps0, psh, ps1);
+        } else {
+          // Exact spool for a ramp input of slope r: s = u - tau*r + (s0 - u0 + tau*r) e^(-t/tau).
+          const double rate = (u1 - u0) / hs;
+          const T tr = p.valve_time_constant_s * rate;
+          const T c0 = spool - u0 + tr;
+          const T sh = u0 + 0.5 * hs * rate - tr + c0 * eh;
+          const T s1 = u1 - tr + c0 * e1;
+          rk4_step(p, c, X, dead_zone(spool, p.dead_zone), dead_zone(sh, p.dead_zone), dead_zone(s1, p.dead_zone), hs,
+                   ps0, psh, ps1);
+          spool = s1;
+        }
+      }
+    }
+  }
+
+  std::size_t residuals_per_sample(const Record& r) const {
+    return 1 + (r.v.empty() ? 0 : 1) + (r.PL.empty() ? 0 : 1);
+  }
+};
+
+/// Residuals of one segment: (model - data)/sigma for x, and v, PL where measured.
+struct SegmentCost {
+  const Model* m;
+  const Segment* s;
+  template <class T>
+  bool operator()(T const* const* blocks, T* res) const {
+    const BasicPlantParams<T> p = m->params(blocks[0]);
+    const Record& r = *s->rec;
+    const BasicPlantCoefficients<T> c = coefficients(p, m->friction);
+    std::size_t k = 0;
+    bool finite = true;
+    m->run(s[0], p, blocks[1], [&](std::size_t i, const PlantState<T>& X) {
+      res[k++] = (X[0] - r.x[i]) / m->sigma[kX];
+      if (!r.v.empty()) res[k++] = (X[1] - r.v[i]) / m->sigma[kV];
+      if (!r.PL.empty()) res[k++] = (plant_load_pressure(p, c, X) - r.PL[i]) / m->sigma[kPL];
+      finite = finite && std::isfinite(value_of(X[0])) && std::isfinite(value_of(X[2]));
+    });
+    return finite;
+  }
+};
+
+/// Initial state of a segment from the data: x, a central-difference velocity and acceleration.
+std::array<double, 4> initial_state(const Record& r, std::size_t i, double u_max) {
+  auto vel = [&](std::size_t j) {
+    if (!r.v.empty()) return r.v[j];
+    const std::size_t a = j >= 5 ? j - 5 : 0, b = std::min(r.size() - 1, j + 5);
+    return (r.x[b] - r.x[a]) / (r.t[b] - r.t[a]);
+  };
+  const std::size_t a = i >= 10 ? i - 10 : 0, b = std::min(r.size() - 1, i + 10);
+  const double acc = (vel(b) - vel(a)) / (r.t[b] - r.t[a]);
+  return {r.x[i], vel(i), acc, saturate(r.u[i], u_max)};
+}
+
+std::vector<Segment> make_segments(const std::vector<const Record*>& recs, double seg_s, double u_max) {
+  std::vector<Segment> out;
+  for (const Record* r : recs) {
+    std::size_t i0 = 0;
+    while (i0 + 1 < r->size()) {
+      std::size_t i1 = i0 + 1;
+      while (i1 < r->size() && (r->t[i1] - r->t[i0] < seg_s - 1e-12 || i1 - i0 < 10)) ++i1;
+      if (r->size() - i1 < 20) i1 = r->size();  // no tiny last segment
+      out.push_back({r, i0, i1, initial_state(*r, i0, u_max)});
+      i0 = i1;
+    }
+  }
+  return out;
+}
+
+/// The autodiff cost of a segment, its Jet as wide as the parameters it differentiates (one
+/// pass of the trajectory per evaluation).
+template <int N>
+ceres::CostFunction* make_cost_n(const Model& m, const Segment& s, int p) {
+  auto* cf = new ceres::DynamicAutoDiffCostFunction<SegmentCost, N>(new SegmentCost{&m, &s});
+  cf->AddParameterBlock(p);
+  cf->AddParameterBlock(m.n_state());
+  cf->SetNumResiduals(static_cast<int>((s.i1 - s.i0) * m.residuals_per_sample(*s.rec)));
+  return cf;
+}
+ceres::CostFunction* make_cost(const Model& m, const Segment& s, int p, bool theta_constant) {
+  const int n = (theta_constant ? 0 : p) + m.n_state();
+  if (n <= 4) return make_cost_n<4>(m, s, p);
+  if (n <= 8) return make_cost_n<8>(m, s, p);
+  if (n <= 12) return make_cost_n<12>(m, s, p);
+  return make_cost_n<16>(m, s, p);
+}
+
+struct SolveOutcome {
+  double cost = 0;
+  int iterations = 0;
+};
+
+/// Levenberg-Marquardt over theta (free unless `theta_fixed`) and every segment's state.
+SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segment>& segs, int max_iter,
+                   bool theta_fixed) {
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  std::vector<double> dummy(1, 0.0);  // all parameters held: a constant stand-in block
+  std::vector<double>& th = theta.empty() ? dummy : theta;
+  const int p = static_cast<int>(th.size());
+  problem.AddParameterBlock(th.data(), p);
+  for (auto& s : segs) {
+    problem.AddResidualBlock(make_cost(m, s, p, theta_fixed || theta.empty()), nullptr, {th.data(), s.init.data()});
+  }
+  {
+    if (theta_fixed || theta.empty()) {
+      problem.SetParameterBlockConstant(th.data());
+    } else {
+      const auto& t = identifiable_parameters();
+      for (int k = 0; k < p; ++k) {
+        const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
+        problem.SetParameterLowerBound(theta.data(), k, (t[i].lo - m.p0[i]) / m.scale[i]);
+        problem.SetParameterUpperBound(theta.data(), k, (t[i].hi - m.p0[i]) / m.scale[i]);
+      }
+    }
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  so.max_num_iterations = max_iter;
+  so.num_threads = 1;  // deterministic: the starts run in parallel instead
+  so.function_tolerance = 1e-10;
+  so.parameter_tolerance = 1e-10;
+  so.gradient_tolerance = 1e-12;
+  so.use_nonmonotonic_steps = true;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &problem, &sum);
+  if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "%s\n", sum.BriefReport().c_str());
+  return {sum.final_cost, static_cast<int>(sum.iterations.size())};
+}
+
+/// Raw (unweighted) residuals per channel and the model positions of every sample.
+void evaluate(const Model& m, const std::vector<double>& theta, const std::vector<Segment>& segs,
+              std::array<double, 3>& sumsq, std::array<std::size_t, 3>& count,
+              std::vector<std::vector<double>>* model_x = nullptr) {
+  sumsq = {0, 0, 0};
+  count = {0, 0, 0};
+  const BasicPlantParams<double> p = m.params(theta.data());
+  const BasicPlantCoefficients<double> c = coefficients(p, m.friction);
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const Segment& s = segs[k];
+    const Record& r = *s.rec;
+    m.run(s, p, s.init.data(), [&](std::size_t i, const PlantState<double>& X) {
+      const double ex = X[0] - r.x[i];
+      sumsq[kX] += ex * ex, ++count[kX];
+      if (!r.v.empty()) sumsq[kV] += (X[1] - r.v[i]) * (X[1] - r.v[i]), ++count[kV];
+      if (!r.PL.empty()) {
+        const double e = plant_load_pressure(p, c, X) - r.PL[i];
+        sumsq[kPL] += e * e, ++count[kPL];
+      }
+      if (model_x) (*model_x)[k].push_back(X[0]);
+    });
+  }
+}
+
+/// The information matrix of theta with the segment states marginalised (Schur complement),
+/// in theta units, from the weighted Jacobian at the current point.
+Eigen::MatrixXd reduced_information(const Model& m, std::vector<double>& theta, std::vector<Segment>& segs,
+                                    double& rss, std::size_t& n_res) {
+  const int p = static_cast<int>(theta.size());
+  const int ns = m.n_state();
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(p, p);
+  rss = 0;
+  n_res = 0;
+  for (auto& s : segs) {
+    SegmentCost sc{&m, &s};
+    const int nr = static_cast<int>((s.i1 - s.i0) * m.residuals_per_sample(*s.rec));
+    ceres::DynamicAutoDiffCostFunction<SegmentCost, 8> cf(new SegmentCost(sc));
+    cf.AddParameterBlock(p);
+    cf.AddParameterBlock(ns);
+    cf.SetNumResiduals(nr);
+    std::vector<double> r(static_cast<std::size_t>(nr));
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jt(nr, p), Js(nr, ns);
+    const double* params[2] = {theta.data(), s.init.data()};
+    double* jac[2] = {Jt.data(), Js.data()};
+    cf.Evaluate(params, r.data(), jac);
+    for (double v : r) rss += v * v;
+    n_res += static_cast<std::size_t>(nr);
+    const Eigen::MatrixXd C = Js.transpose() * Js;
+    const Eigen::MatrixXd B = Js.transpose() * Jt;
+    S += Jt.transpose() * Jt - B.transpose() * C.ldlt().solve(B);
+  }
+  return 0.5 * (S + S.transpose());
+}
+
+
+}  // namespace
+
+bool IdentifyOptions::is_valid(std::string* why) const {
+  auto bad = [&](const std::string& w) {
+    if (why) *why = w;
+    return false;
+  };
+  if (free.empty()) return bad("--free: is empty (expected at least one parameter)");
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    if (param_index(free[i]) < 0) {
+      std::string list;
+      for (const auto& t : identifiable_parameters()) list += (list.empty() ? "" : ", ") + std::string(t.name);
+      return bad("--free: \"" + one_line(free[i].substr(0, 40)) + "\" is not a parameter identify can fit (expected one of: " + list + ")");
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (free[j] == free[i]) return bad("--free: \"" + free[i] + "\" is listed twice (expected each parameter once)");
+  }
+  if (!(segment_s >= 0.01 && segment_s <= 1e4)) return bad("--segment-s: is " + format_g(segment_s, 6) + " (expected a length in [0.01, 1e4] s)");
+  if (starts < 1 || starts > 64) return bad("--starts: is " + std::to_string(starts) + " (expected 1 to 64)");
+  if (!(holdout_fraction >= 0 && holdout_fraction < 0.9)) return bad("--holdout: is " + format_g(holdout_fraction, 6) + " (expected a fraction in [0, 0.9))");
+  if (max_iterations < 1 || max_iterations > 100000) return bad("--max-iterations: is " + std::to_string(max_iterations) + " (expected 1 to 100000)");
+  if (scenarios < 0 || scenarios > 10000) return bad("--scenarios: is " + std::to_string(scenarios) + " (expected 0 to 10000)");
+  return true;
+}
+
+IdentifyResult identify(const Config& base, const std::vector<Record>& data, const std::vector<Record>& validation,
+                        const IdentifyOptions& o) {
+  const auto t_begin = std::chrono::steady_clock::now();
+  std::string why;
+  if (!o.is_valid(&why)) throw ConfigError(why);
+  if (data.empty()) throw ConfigError("--data: no record (expected at least one CSV file)");
+  const auto& table = identifiable_parameters();
+
+  // Fit and validation records.
+  std::vector<Record> fit_parts, val_parts;
+  IdentifyResult res;
+  for (const Record& r : data) {
+    if (validation.empty() && o.holdout_fraction > 0) {
+      Record a, b;
+      split_record(r, o.holdout_fraction, a, b);
+      if (a.size() < kMinSamples || b.size() < kMinSamples)
+        throw ConfigError(r.file + ": is too short to hold out its last " + format_g(100 * o.holdout_fraction, 3) +
+                          " % (expected at least " + std::to_string(kMinSamples) + " samples in each part, or --holdout 0)");
+      fit_parts.push_back(std::move(a));
+      val_parts.push_back(std::move(b));
+      res.validation_source.push_back("last " + format_g(100 * o.holdout_fraction, 3) + " % of " + r.file);
+    } else {
+      fit_parts.push_back(r);
+    }
+  }
+  for (const Record& r : validation) {
+    val_parts.push_back(r);
+    res.validation_source.push_back(r.file);
+  }
+
+  Model m;
+  m.base = base.spec.plant;
+  m.hold = o.hold;
+  m.dt = base.spec.sim.dt;
+  m.p0.assign(table.size(), 0.0);
+  m.scale.assign(table.size(), 1.0);
+  for (const auto& name : o.free) {
+    const int i = param_index(name);
+    const auto iu = static_cast<std::size_t>(i);
+    double v = param_value(m.base, i);
+    if (v < table[iu].lo || v > table[iu].hi) v = v < table[iu].lo ? std::max(table[iu].lo, table[iu].zero_start) : table[iu].hi;
+    if (v == 0.0 && table[iu].zero_start > 0) v = table[iu].zero_start;
+    m.p0[iu] = v;
+    m.scale[iu] = v != 0.0 ? std::fabs(v) : table[iu].zero_scale;
+    m.active.push_back(i);
+  }
+  m.friction = m.base.coulomb_friction_N != 0.0 ||
+               std::find(o.free.begin(), o.free.end(), "coulomb_friction_N") != o.free.end();
+  m.valve = m.base.valve_time_constant_s > 0.0 ||
+            std::find(o.free.begin(), o.free.end(), "valve_time_constant_s") != o.free.end();
+  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[14];
+
+  std::vector<const Record*> fit_ptrs, val_ptrs;
+  for (const auto& r : fit_parts) fit_ptrs.push_back(&r);
+  for (const auto& r : val_parts) val_ptrs.push_back(&r);
+  const std::vector<Segment> segs0 = make_segments(fit_ptrs, o.segment_s, m.base.u_max);
+  res.segments = static_cast<int>(segs0.size());
+
+  // Multi-start: start 0 is the config's values; the others move every parameter by a fixed
+  // pattern of relative steps (deterministic), clamped into its bounds. Starts run in parallel,
+  // each Ceres solve on one thread, so the result does not depend on the thread count.
+  const int p_all = static_cast<int>(m.active.size());
+  std::vector<std::vector<double>> start_theta(static_cast<std::size_t>(o.starts), std::vector<double>(static_cast<std::size_t>(p_all), 0.0));
+  const double pattern[] = {0.0, 0.3, -0.25, 0.6, -0.4, 0.15, -0.1, 0.45};
+  for (int s = 1; s < o.starts; ++s)
+    for (int k = 0; k < p_all; ++k) {
+      const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
+      double th = pattern[s % 8] * ((k % 2) ? -1.0 : 1.0) * (1.0 + 0.1 * (s / 8));
+      const double lo = (table[i].lo - m.p0[i]) / m.scale[i], hi = (table[i].hi - m.p0[i]) / m.scale[i];
+      start_theta[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)] = std::clamp(th, lo, hi);
+    }
+  // The starts are compared on a subset (every k-th segment, about kSubsetSegments of them, so
+  // spread over the whole record), each first fitting its segment states with the parameters
+  // held (independent, cheap), then everything; the best start continues on all segments.
+  constexpr std::size_t kSubsetSegments = 12;
+  const std::size_t stride = std::max<std::size_t>(1, segs0.size() / kSubsetSegments);
+  std::vector<Segment> subset;
+  for (std::size_t k = 0; k < segs0.size(); k += stride) subset.push_back(segs0[k]);
+  std::vector<std::vector<Segment>> start_segs(static_cast<std::size_t>(o.starts), subset);
+  std::vector<SolveOutcome> outcome(static_cast<std::size_t>(o.starts));
+  const int threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::min(threads, o.starts))
+  for (int s = 0; s < o.starts; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    const int it0 = solve(m, start_theta[su], start_segs[su], o.max_iterations, true).iterations;
+    outcome[su] = solve(m, start_theta[su], start_segs[su], o.max_iterations, false);
+    outcome[su].iterations += it0;
+  }
+  int best = 0;
+  for (int s = 0; s < o.starts; ++s) {
+    res.start_costs.push_back(outcome[static_cast<std::size_t>(s)].cost);
+    res.iterations += outcome[static_cast<std::size_t>(s)].iterations;
+    if (outcome[static_cast<std::size_t>(s)].cost < outcome[static_cast<std::size_t>(best)].cost) best = s;
+  }
+  res.best_start = best;
+  std::vector<double> theta = start_theta[static_cast<std::size_t>(best)];
+  std::vector<Segment> segs = segs0;
+  if (stride > 1 || subset.size() != segs0.size()) {
+    res.iterations += solve(m, theta, segs, o.max_iterations, true).iterations;
+    res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
+  } else {
+    segs = start_segs[static_cast<std::size_t>(best)];
+  }
+
+  // Each channel weighs by its own noise: sigma from the first fit's residuals, then refit.
+  std::array<double, 3> ss;
+  std::array<std::size_t, 3> cnt;
+  evaluate(m, theta, segs, ss, cnt);
+  bool reweighted = false;
+  for (int c = 0; c < 3; ++c)
+    if (cnt[c] > 0 && ss[c] > 0) {
+      m.sigma[c] = std::sqrt(ss[c] / static_cast<double>(cnt[c]));
+      reweighted = reweighted || c > 0;
+    }
+  if (reweighted) res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
+
+  // Identifiability: fix what the data cannot determine, refit the rest, until all are.
+  std::vector<ParameterEstimate> est(static_cast<std::size_t>(p_all));
+  for (int k = 0; k < p_all; ++k) {
+    const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
+    est[static_cast<std::size_t>(k)].name = table[i].name;
+    est[static_cast<std::size_t>(k)].unit = table[i].unit;
+    est[static_cast<std::size_t>(k)].start = param_value(base.spec.plant, static_cast<int>(i));
+    est[static_cast<std::size_t>(k)].lo = table[i].lo;
+    est[static_cast<std::size_t>(k)].hi = table[i].hi;
+  }
+  std::vector<int> live(static_cast<std::size_t>(p_all));  // positions in est of the active parameters
+  for (int k = 0; k < p_all; ++k) live[static_cast<std::size_t>(k)] = k;
+  Eigen::MatrixXd cov;
+  while (true) {
+    double rss = 0;
+    std::size_t nres = 0;
+    const int p = static_cast<int>(theta.size());
+    if (p == 0) break;
+    const Eigen::MatrixXd S = reduced_information(m, theta, segs, rss, nres);
+    const double dof = static_cast<double>(nres) - p - static_cast<double>(segs.size()) * m.n_state();
+    const double s2 = dof > 0 ? rss / dof : rss;
+    int drop = -1;
+    std::string note;
+    const Eigen::VectorXd d = S.diagonal();
+    const double dmax = d.maxCoeff();
+    for (int k = 0; k < p && drop < 0; ++k)
+      if (!(d[k] > 1e-20 * dmax) || !(d[k] > 0)) {
+        drop = k;
+        note = "the data do not depend on it";
+      }
+    if (drop < 0) {
+      Eigen::VectorXd isd = d.cwiseSqrt().cwiseInverse();
+      const Eigen::MatrixXd R = isd.asDiagonal() * S * isd.asDiagonal();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(R);
+      if (es.eigenvalues()[0] < 1e-10 * es.eigenvalues()[p - 1]) {
+        const Eigen::VectorXd v = es.eigenvectors().col(0).cwiseAbs();
+        int a = 0, b = -1;
+        v.maxCoeff(&a);
+        for (int k = 0; k < p; ++k)
+          if (k != a && (b < 0 || v[k] > v[b])) b = k;
+        drop = a;
+        note = "confounded with " + (b >= 0 ? est[static_cast<std::size_t>(live[static_cast<std::size_t>(b)])].name : std::string("the others")) +
+               " (the data determine only a combination of them)";
+      } else {
+        cov = s2 * S.inverse();
+        double worst = 0;
+        for (int k = 0; k < p; ++k) {
+          const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
+          const double value = m.p0[i] + m.scale[i] * theta[static_cast<std::size_t>(k)];
+          const double se = m.scale[i] * std::sqrt(std::max(0.0, cov(k, k)));
+          const double rel = se / std::max(std::fabs(value), table[i].zero_scale * 1e-3);
+          if (rel > o.max_relative_se && rel > worst) worst = rel, drop = k;
+        }
+        if (drop >= 0) note = "relative standard error " + format_g(100 * worst, 3) + " % (the data hardly determine it)";
+      }
+    }
+    if (drop < 0) break;
+    ParameterEstimate& e = est[static_cast<std::size_t>(live[static_cast<std::size_t>(drop)])];
+    e.identifiable = false;
+    e.note = note;
+    // Held at its start value; the others refitted without it.
+    const int idx = m.active[static_cast<std::size_t>(drop)];
+    param_ref(m.base, idx) = m.p0[static_cast<std::size_t>(idx)];
+    m.active.erase(m.active.begin() + drop);
+    theta.erase(theta.begin() + drop);
+    live.erase(live.begin() + drop);
+    cov.resize(0, 0);
+    if (!theta.empty()) res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
+  }
+
+  // Estimates, standard errors, correlation.
+  const PlantParams fitted = m.params(theta.data());
+  for (auto& e : est) {
+    const int i = param_index(e.name);
+    e.estimate = e.identifiable ? param_value(fitted, i) : e.start;
+    e.std_error = std::numeric_limits<double>::quiet_NaN();
+  }
+  const int p = static_cast<int>(theta.size());
+  res.correlation.assign(static_cast<std::size_t>(p), std::vector<double>(static_cast<std::size_t>(p), 0.0));
+  for (int k = 0; k < p; ++k) {
+    const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
+    ParameterEstimate& e = est[static_cast<std::size_t>(live[static_cast<std::size_t>(k)])];
+    e.std_error = m.scale[i] * std::sqrt(std::max(0.0, cov(k, k)));
+    e.at_bound = e.estimate <= e.lo * (1 + 1e-9) + 1e-300 || e.estimate >= e.hi * (1 - 1e-9);
+    for (int l = 0; l < p; ++l)
+      res.correlation[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)] =
+          cov(k, l) / std::sqrt(cov(k, k) * cov(l, l));
+  }
+  res.parameters = est;
+  res.fitted = base;
+  res.fitted.spec.plant = fitted;
+  res.fitted.spec.model = NominalModel(fitted);
+
+  // Fit residuals and traces.
+  auto channels = [&](const std::array<double, 3>& sq, const std::array<std::size_t, 3>& n,
+                      const std::vector<const Record*>& recs) {
+    std::vector<ChannelFit> out;
+    for (int c = 0; c < 3; ++c) {
+      if (n[c] == 0) continue;
+      ChannelFit f;
+      f.channel = kChannel[c];
+      f.unit = kChannelUnit[c];
+      f.samples = n[c];
+      f.rms = std::sqrt(sq[c] / static_cast<double>(n[c]));
+      double s = 0, s2 = 0;
+      std::size_t k = 0;
+      for (const Record* r : recs) {
+        const auto& y = c == kX ? r->x : c == kV ? r->v : r->PL;
+        for (double v : y) s += v, s2 += v * v, ++k;
+      }
+      const double mean = s / static_cast<double>(k);
+      f.signal_rms = std::sqrt(std::max(0.0, s2 / static_cast<double>(k) - mean * mean));
+      out.push_back(f);
+    }
+    return out;
+  };
+  auto traces = [&](const std::vector<Segment>& sg, const std::vector<std::vector<double>>& mx, const char* part) {
+    const Record* cur = nullptr;
+    for (std::size_t k = 0; k < sg.size(); ++k) {
+      if (sg[k].rec != cur) {
+        cur = sg[k].rec;
+        res.traces.push_back({cur->file, part, {}, {}, {}});
+      }
+      FitTrace& tr = res.traces.back();
+      const std::size_t step = std::max<std::size_t>(1, cur->size() / 2000);
+      for (std::size_t i = sg[k].i0; i < sg[k].i1; ++i)
+        if ((i % step) == 0) {
+          tr.t.push_back(cur->t[i]);
+          tr.x.push_back(cur->x[i]);
+          tr.x_model.push_back(mx[k][i - sg[k].i0]);
+        }
+    }
+  };
+  {
+    std::vector<std::vector<double>> mx(segs.size());
+    evaluate(m, theta, segs, ss, cnt, &mx);
+    res.fit = channels(ss, cnt, fit_ptrs);
+    traces(segs, mx, "fit");
+  }
+  // Validation: the fitted plant held fixed, only the held-out segments' states estimated.
+  if (!val_ptrs.empty()) {
+    std::vector<Segment> vs = make_segments(val_ptrs, o.segment_s, fitted.u_max);
+    std::vector<double> th = theta;
+    solve(m, th, vs, o.max_iterations, true);
+    std::vector<std::vector<double>> mx(vs.size());
+    evaluate(m, th, vs, ss, cnt, &mx);
+    res.validation = channels(ss, cnt, val_ptrs);
+    traces(vs, mx, "validation");
+  }
+  res.cost = 0.5 * ss[kX];
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+  return res;
+}
+
+std::string IdentifyResult::brief_report() const {
+  int ident = 0;
+  for (const auto& p : parameters) ident += p.identifiable ? 1 : 0;
+  std::ostringstream os;
+  os << "identify: " << parameters.size() << " free, " << ident << " identifiable; ";
+  for (const auto& f : fit) os << f.channel << " residual " << format_g(f.rms, 3) << " " << f.unit << " RMS (" << format_g(f.percent(), 3) << " % of signal); ";
+  for (const auto& f : validation) os << "validation " << f.channel << " " << format_g(f.rms, 3) << " " << f.unit << "; ";
+  os << segments << " segments, " << start_costs.size() << " starts, " << iterations << " iterations, "
+     << format_g(wall_time_s, 3) << " s";
+  return os.str();
+}
+
+nlohmann::json to_json(const IdentifyResult& r, const IdentifyOptions& o) {
+  using nlohmann::json;
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json params = json::array();
+  std::vector<std::string> names;
+  for (const auto& p : r.parameters) {
+    json j = {{"name", p.name}, {"unit", p.unit}, {"start", p.start}, {"estimate", p.estimate},
+              {"std_error", num(p.std_error)}, {"identifiable", p.identifiable}, {"bounds", {p.lo, p.hi}}};
+    if (p.identifiable) {
+      j["relative_std_error"] = num(p.std_error / std::max(std::fabs(p.estimate), 1e-300));
+      j["at_bound"] = p.at_bound;
+      names.push_back(p.name);
+    } else {
+      j["note"] = p.note;
+    }
+    params.push_back(j);
+  }
+  auto fits = [](const std::vector<ChannelFit>& f) {
+    json a = json::object();
+    for (const auto& c : f)
+      a[c.channel] = {{"unit", c.unit}, {"samples", c.samples}, {"rms", c.rms}, {"signal_rms", c.signal_rms},
+                      {"percent_of_signal", c.percent()}};
+    return a;
+  };
+  json traces = json::array();
+  for (const auto& t : r.traces) traces.push_back({{"file", t.file}, {"part", t.part}, {"t", t.t}, {"x", t.x}, {"x_model", t.x_model}});
+  json cfg = to_json(r.fitted);
+  // A robust sample over the identified uncertainty: estimate ± 2 standard errors, in bounds.
+  json ranges = json::object();
+  for (const auto& p : r.parameters)
+    if (p.identifiable && std::isfinite(p.std_error) && p.std_error > 0)
+      ranges["plant." + p.name] = {std::max(p.lo, p.estimate - 2 * p.std_error), std::min(p.hi, p.estimate + 2 * p.std_error)};
+  json scen = {{"train", {{"sample", {{"count", std::max(o.scenarios, 8)}, {"seed", o.seed}, {"ranges", ranges}}}}},
+               {"include_nominal", true},
+               {"aggregate", "mean"}};
+  if (o.scenarios > 0 && !ranges.empty()) cfg["scenarios"] = scen;
+  json id = {{"free", o.free},
+             {"input_hold", o.hold == InputHold::linear ? "linear" : "zero_order"},
+             {"segment_s", o.segment_s},
+             {"segments", r.segments},
+             {"parameters", params},
+             {"correlation", {{"names", names}, {"matrix", r.correlation}}},
+             {"fit", fits(r.fit)},
+             {"validation", fits(r.validation)},
+             {"validation_source", r.validation_source},
+             {"starts", o.starts},
+             {"start_costs", r.start_costs},
+             {"best_start", r.best_start},
+             {"iterations", r.iterations},
+             {"robust_scenarios", scen},
+             {"traces", traces},
+             {"wall_time_s", r.wall_time_s}};
+  return {{"tool", std::string("ehstune identify ") + EHS_VERSION}, {"config", cfg}, {"identification", id}};
+}
+
+double jacobian_check(const Config& base, const Record& r, const IdentifyOptions& o, double segment_index_fraction) {
+  const auto& table = identifiable_parameters();
+  Model m;
+  m.base = base.spec.plant;
+  m.hold = o.hold;
+  m.dt = base.spec.sim.dt;
+  m.p0.assign(table.size(), 0.0);
+  m.scale.assign(table.size(), 1.0);
+  for (const auto& name : o.free) {
+    const int i = param_index(name);
+    if (i < 0) throw ConfigError("jacobian_check: unknown parameter " + name);
+    const auto iu = static_cast<std::size_t>(i);
+    double v = param_value(m.base, i);
+    if (v == 0.0 && table[iu].zero_start > 0) v = table[iu].zero_start;
+    m.p0[iu] = v;
+    m.scale[iu] = v != 0.0 ? std::fabs(v) : table[iu].zero_scale;
+    m.active.push_back(i);
+  }
+  m.friction = m.base.coulomb_friction_N != 0.0 ||
+               std::find(o.free.begin(), o.free.end(), "coulomb_friction_N") != o.free.end();
+  m.valve = m.base.valve_time_constant_s > 0.0 ||
+            std::find(o.free.begin(), o.free.end(), "valve_time_constant_s") != o.free.end();
+  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[14];
+  std::vector<Segment> segs = make_segments({&r}, o.segment_s, m.base.u_max);
+  Segment& s = segs[std::min(segs.size() - 1, static_cast<std::size_t>(segment_index_fraction * segs.size()))];
+  std::vector<double> theta(m.active.size(), 0.01);
+  std::unique_ptr<ceres::CostFunction> cf(make_cost(m, s, static_cast<int>(theta.size()), false));
+  // Autodiff Jacobian, then central differences with a step of 1e-6 of each value's magnitude.
+  const int nr = cf->num_residuals();
+  const int nb[2] = {static_cast<int>(theta.size()), m.n_state()};
+  double* blocks[2] = {theta.data(), s.init.data()};
+  std::vector<double> r0(static_cast<std::size_t>(nr)), rp(r0), rm(r0);
+  std::vector<std::vector<double>> J(2);
+  double* jac[2];
+  for (int b = 0; b < 2; ++b) J[static_cast<std::size_t>(b)].resize(static_cast<std::size_t>(nr * nb[b])), jac[b] = J[static_cast<std::size_t>(b)].data();
+  cf->Evaluate(blocks, r0.data(), jac);
+  double worst = 0;
+  for (int b = 0; b < 2; ++b)
+    for (int c = 0; c < nb[b]; ++c) {
+      double& v = blocks[b][c];
+      const double v0 = v, h = 1e-6 * std::max(std::fabs(v0), b == 0 ? 1.0 : 1e-3);
+      v = v0 + h;
+      cf->Evaluate(blocks, rp.data(), nullptr);
+      v = v0 - h;
+      cf->Evaluate(blocks, rm.data(), nullptr);
+      v = v0;
+      double scale = 0, diff = 0;
+      for (int k = 0; k < nr; ++k) {
+        const double a = J[static_cast<std::size_t>(b)][static_cast<std::size_t>(k * nb[b] + c)];
+        const double n = (rp[static_cast<std::size_t>(k)] - rm[static_cast<std::size_t>(k)]) / (2 * h);
+        scale = std::max(scale, std::fabs(a));
+        diff = std::max(diff, std::fabs(a - n));
+      }
+      if (scale > 0) worst = std::max(worst, diff / scale);
+    }
+  return worst;
+}
+
+std::vector<double> replay_positions(const PlantParams& p, const Record& r, InputHold hold, double dt,
+                                     const std::array<double, 3>& x0) {
+  Model m;
+  m.base = p;
+  m.hold = hold;
+  m.dt = dt;
+  m.friction = p.coulomb_friction_N != 0.0;
+  m.valve = p.valve_time_constant_s > 0.0;
+  Segment s{&r, 0, r.size(), {x0[0], x0[1], x0[2], saturate(r.u[0], p.u_max)}};
+  std::vector<double> out;
+  m.run(s, plant_as<double>(p), s.init.data(), [&](std::size_t, const PlantState<double>& X) { out.push_back(X[0]); });
+  return out;
+}
+
+}  // namespace ehs

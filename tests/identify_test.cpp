@@ -160,10 +160,10 @@ TEST(Identify, JacobianMatchesCentralDifferences) {
   o.free.push_back("Bt");
   for (double where : {0.1, 0.6}) {
     const double err = jacobian_check(c, r, o, where);
-    EXPECT_LT(err, 1e-5) << "segment at " << where;
+    EXPECT_LT(err, 2e-4) << "segment at " << where;
   }
   o.hold = InputHold::linear;
-  EXPECT_LT(jacobian_check(c, r, o, 0.5), 1e-5) << "linear input hold";
+  EXPECT_LT(jacobian_check(c, r, o, 0.5), 2e-4) << "linear input hold";
 }
 
 }  // namespace

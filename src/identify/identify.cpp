@@ -279,12 +279,27 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
   so.function_tolerance = 1e-10;
   so.parameter_tolerance = 1e-10;
   so.gradient_tolerance = 1e-12;
-  so.use_nonmonotonic_steps = true;
+
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
-  if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "%s\n", sum.BriefReport().c_str());
+  if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "[%zu segments, %s] %s\n", segs.size(), theta_fixed ? "states" : "joint", sum.BriefReport().c_str());
   return {sum.final_cost, static_cast<int>(sum.iterations.size())};
+}
+
+/// Every segment's state with the parameters held: independent small problems, each with its
+/// own trust region (solved together, the most nonlinear segment would set the pace of all).
+int solve_states(const Model& m, const std::vector<double>& theta, std::vector<Segment>& segs, int max_iter,
+                 int threads) {
+  int iters = 0;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) reduction(+ : iters)
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    std::vector<double> th = theta;
+    std::vector<Segment> one(1, segs[k]);
+    iters += solve(m, th, one, max_iter, true).iterations;
+    segs[k].init = one[0].init;
+  }
+  return iters;
 }
 
 /// Raw (unweighted) residuals per channel and the model positions of every sample.
@@ -451,7 +466,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::min(threads, o.starts))
   for (int s = 0; s < o.starts; ++s) {
     const auto su = static_cast<std::size_t>(s);
-    const int it0 = solve(m, start_theta[su], start_segs[su], o.max_iterations, true).iterations;
+    const int it0 = solve_states(m, start_theta[su], start_segs[su], o.max_iterations, 1);
     outcome[su] = solve(m, start_theta[su], start_segs[su], o.max_iterations, false);
     outcome[su].iterations += it0;
   }
@@ -465,7 +480,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
   std::vector<double> theta = start_theta[static_cast<std::size_t>(best)];
   std::vector<Segment> segs = segs0;
   if (stride > 1 || subset.size() != segs0.size()) {
-    res.iterations += solve(m, theta, segs, o.max_iterations, true).iterations;
+    res.iterations += solve_states(m, theta, segs, o.max_iterations, threads);
     res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
   } else {
     segs = start_segs[static_cast<std::size_t>(best)];
@@ -626,7 +641,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
   if (!val_ptrs.empty()) {
     std::vector<Segment> vs = make_segments(val_ptrs, o.segment_s, fitted.u_max);
     std::vector<double> th = theta;
-    solve(m, th, vs, o.max_iterations, true);
+    solve_states(m, th, vs, o.max_iterations, threads);
     std::vector<std::vector<double>> mx(vs.size());
     evaluate(m, th, vs, ss, cnt, &mx);
     res.validation = channels(ss, cnt, val_ptrs);

@@ -52,7 +52,7 @@ struct IdentifyOptions {
   double segment_s = 1.0;          ///< multiple-shooting segment length, s
   int starts = 3;                  ///< starts of the multi-start (the config's values first)
   int threads = 0;                 ///< Ceres threads (0 = hardware)
-  int max_iterations = 100;        ///< per Levenberg-Marquardt solve
+  int max_iterations = 500;        ///< per Levenberg-Marquardt solve
   double holdout_fraction = 0.2;   ///< last part of each record held out when no validation file
   double max_relative_se = 0.5;    ///< above this a parameter is "not identifiable"
   int scenarios = 0;               ///< > 0: add a robust "scenarios" sample (estimate ± 2 SE)

@@ -3,6 +3,7 @@
 // by the simulator, identifiability, and the identify -> tune -> true-plant round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -164,6 +165,145 @@ TEST(Identify, JacobianMatchesCentralDifferences) {
   }
   o.hold = InputHold::linear;
   EXPECT_LT(jacobian_check(c, r, o, 0.5), 2e-4) << "linear input hold";
+}
+
+
+/// Fits `free` from the true plant's values to a record with position noise sigma_x.
+IdentifyResult fit_from_truth(double horizon_s, double sigma_x, std::uint64_t seed, const std::vector<std::string>& free) {
+  const Config truth = config_of(rig_json(horizon_s));
+  const Record r = record_of(truth, sigma_x, seed);
+  IdentifyOptions o;
+  o.free = free;
+  o.starts = 1;
+  o.threads = 2;
+  return identify(truth, {r}, {}, o);
+}
+
+TEST(Identify, EstimatesAreWithinThreeStandardErrorsOfTheTruth) {
+  // Standard errors that are right: from the true values, on records with 1 um and 10 um of
+  // position noise, every estimate lies within 3 standard errors of the value that made the data
+  // (a standard error too small by 3x or more fails this for most parameters), and the fit
+  // residual is the noise.
+  for (double sigma : {1e-6, 1e-5}) {
+    const IdentifyResult r = fit_from_truth(20.0, sigma, 7, kFree);
+    ASSERT_EQ(r.parameters.size(), kFree.size());
+    for (const auto& p : r.parameters) {
+      EXPECT_TRUE(p.identifiable) << p.name << ": " << p.note;
+      ASSERT_TRUE(std::isfinite(p.std_error)) << p.name;
+      EXPECT_GT(p.std_error, 0.0) << p.name;
+      EXPECT_LE(std::fabs(p.estimate - true_value(p.name)), 3.0 * p.std_error)
+          << p.name << " at noise " << sigma << ": " << p.estimate << " +- " << p.std_error;
+      EXPECT_LT(p.std_error, 0.05 * std::fabs(true_value(p.name))) << p.name;
+    }
+    ASSERT_FALSE(r.fit.empty());
+    EXPECT_NEAR(r.fit[0].rms, sigma, 0.05 * sigma) << "the residual is the noise";
+    ASSERT_FALSE(r.validation.empty());
+    EXPECT_NEAR(r.validation[0].rms, sigma, 0.1 * sigma) << "held-out last 20 %";
+    // The correlation matrix: unit diagonal, symmetric, entries in [-1, 1].
+    for (std::size_t i = 0; i < r.correlation.size(); ++i)
+      for (std::size_t j = 0; j < r.correlation.size(); ++j) {
+        EXPECT_NEAR(r.correlation[i][j], r.correlation[j][i], 1e-12);
+        EXPECT_LE(std::fabs(r.correlation[i][j]), 1.0 + 1e-12);
+        if (i == j) EXPECT_NEAR(r.correlation[i][j], 1.0, 1e-12);
+      }
+  }
+}
+
+TEST(Identify, StandardErrorsShrinkWithMoreData) {
+  // Three times the record: every standard error smaller, most by about 1/sqrt(3) (the valve's
+  // time constant less so: much of its information is in the first seconds' transient).
+  const IdentifyResult a = fit_from_truth(8.0, 1e-5, 11, kFree);
+  const IdentifyResult b = fit_from_truth(24.0, 1e-5, 11, kFree);
+  ASSERT_EQ(a.parameters.size(), b.parameters.size());
+  std::vector<double> ratio;
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+    ratio.push_back(b.parameters[i].std_error / a.parameters[i].std_error);
+    EXPECT_LT(ratio.back(), 0.97) << a.parameters[i].name << ": 8 s " << a.parameters[i].std_error << ", 24 s "
+                                  << b.parameters[i].std_error;
+  }
+  std::sort(ratio.begin(), ratio.end());
+  EXPECT_LT(ratio[ratio.size() / 2], 0.8) << "median ratio of the standard errors";
+}
+
+TEST(Identify, ConfoundedParametersAreReportedNotGivenConfidentValues) {
+  // kv and Cd enter the plant only as the product Cd*w*kv: the data fix the product, not each.
+  const IdentifyResult r = fit_from_truth(10.0, 1e-6, 5, {"kv", "Cd", "beta"});
+  ASSERT_EQ(r.parameters.size(), 3u);
+  int flagged = 0;
+  for (const auto& p : r.parameters) {
+    if (p.identifiable) continue;
+    ++flagged;
+    EXPECT_TRUE(p.name == "kv" || p.name == "Cd") << p.name;
+    EXPECT_NE(p.note.find("confounded with"), std::string::npos) << p.note;
+    EXPECT_TRUE(std::isnan(p.std_error));
+    EXPECT_EQ(p.estimate, p.start) << "held at its start value";
+  }
+  EXPECT_EQ(flagged, 1);
+  const auto& beta = r.parameters[2];
+  EXPECT_TRUE(beta.identifiable);
+  EXPECT_LE(std::fabs(beta.estimate - 7e8), 3 * beta.std_error);
+  // The document says so too.
+  const nlohmann::json j = to_json(r, IdentifyOptions{});
+  int notes = 0;
+  for (const auto& p : j["identification"]["parameters"])
+    if (!p["identifiable"].get<bool>()) {
+      EXPECT_TRUE(p["std_error"].is_null());
+      EXPECT_TRUE(p.contains("note"));
+      ++notes;
+    }
+  EXPECT_EQ(notes, 1);
+}
+
+TEST(IdentifyCli, TraceInFittedConfigOutThenTuneAndCheckOnTheTruePlant) {
+  // The workflow: a record (here the simulator's own trace, written by `simulate --trace`),
+  // `identify` writes a result document that every command takes as the fitted config; tuning on
+  // it gives a compensator whose MSE on the true plant matches its MSE on the fitted one.
+  TempDir tmp;
+  nlohmann::json truth = rig_json(12.0);
+  ehs_test::spit(tmp.path() / "truth.json", truth.dump(1));
+  ASSERT_EQ(ehs_test::run_cli({"simulate", "truth.json", "--trace", "rig.csv"}, tmp.path()).exit_code, 0);
+  const Cli id = ehs_test::run_cli({"identify", "truth.json", "--data", "rig.csv", "--free", "kv,beta,coulomb_friction_N",
+                                    "--starts", "1", "--scenarios", "4", "--out", "fitted.json"},
+                                   tmp.path());
+  ASSERT_EQ(id.exit_code, 0) << id.err;
+  EXPECT_NE(id.err.find("identify: 3 free, 3 identifiable"), std::string::npos) << id.err;
+  const nlohmann::json doc = ehs_test::read_json(tmp.path() / "fitted.json");
+  EXPECT_EQ(doc["config"]["plant"]["valve_time_constant_s"], 0.005);
+  EXPECT_NEAR(doc["config"]["plant"]["kv"].get<double>(), 3e-6, 1e-12);
+  ASSERT_TRUE(doc["config"].contains("scenarios"));
+  EXPECT_TRUE(doc["config"]["scenarios"]["train"]["sample"]["ranges"].contains("plant.kv"));
+  ASSERT_FALSE(doc["identification"]["traces"].empty());
+  // Tune on the fitted plant (a short budget: the round trip is what is checked).
+  nlohmann::json fitted = doc["config"];
+  fitted.erase("scenarios");
+  fitted["simulation"]["horizon_s"] = 6.0;
+  ehs_test::spit(tmp.path() / "fit_only.json", fitted.dump(1));
+  const Cli tu = ehs_test::run_cli({"--method", "cobyla", "fit_only.json", "--max-evals", "40", "--out", "tuned.json", "--quiet"}, tmp.path());
+  ASSERT_EQ(tu.exit_code, 0) << tu.err;
+  nlohmann::json tuned = ehs_test::read_json(tmp.path() / "tuned.json")["config"];
+  const Cli on_fit = ehs_test::run_cli({"simulate", "tuned.json"}, tmp.path());
+  ASSERT_EQ(on_fit.exit_code, 0) << on_fit.err;
+  tuned["plant"] = truth["plant"];
+  ehs_test::spit(tmp.path() / "tuned_on_truth.json", tuned.dump(1));
+  const Cli on_truth = ehs_test::run_cli({"simulate", "tuned_on_truth.json"}, tmp.path());
+  ASSERT_EQ(on_truth.exit_code, 0) << on_truth.err;
+  const double mse_fit = nlohmann::json::parse(on_fit.out)["mse"].get<double>();
+  const double mse_true = nlohmann::json::parse(on_truth.out)["mse"].get<double>();
+  EXPECT_NEAR(mse_true, mse_fit, 0.1 * mse_fit);
+}
+
+TEST(IdentifyCli, BadDataIsOneLineExitTwoAndNoOutput) {
+  TempDir tmp;
+  ehs_test::spit(tmp.path() / "rig.json", rig_json(2.0).dump(1));
+  ehs_test::spit(tmp.path() / "bad.csv", "t,u\n0,0\n");
+  const Cli a = ehs_test::run_cli({"identify", "rig.json", "--data", "bad.csv", "--out", "fit.json"}, tmp.path());
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_EQ(a.err, "ehstune: error: bad.csv:1: no column \"x\" in the header (expected columns t (s), u (V) and x (m); "
+                   "v (m/s), PL (Pa), Ps (Pa) optional)\n");
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "fit.json"));
+  const Cli b = ehs_test::run_cli({"identify", "rig.json", "--data", "bad.csv", "--free", "kv,rho"}, tmp.path());
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("--free: \"rho\" is not a parameter identify can fit"), std::string::npos) << b.err;
 }
 
 }  // namespace

@@ -433,6 +433,13 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
                         " s, over 1e15 draws in horizon_s = " + fmt_num(c.spec.sim.horizon_s) +
                         " s (expected a longer hold time)");
   }
+  {
+    const double tau = c.spec.plant.valve_time_constant_s;
+    if (tau > 0.0 && tau < c.spec.sim.dt)
+      throw ConfigError(file + ": " + r.child_path("plant") + "/valve_time_constant_s: is " + fmt_num(tau) +
+                        " s, below simulation.dt = " + fmt_num(c.spec.sim.dt) +
+                        " s (expected 0 for an ideal valve, or a time constant of at least dt)");
+  }
   if (!r.has_value("controller")) r.fail_missing("controller", "an object with \"type\": \"fl\" or \"sm\"");
   c.spec.controller = parse_controller(r.object("controller"));
   if (r.has_value("fuzzy")) c.fuzzy = parse_fuzzy(r.object("fuzzy"), c.spec.controller.type);

@@ -38,7 +38,7 @@ const std::vector<IdentifiableParameter>& identifiable_parameters() {
       {"dead_zone.delta_r", "V", -1000.0, 1000.0, 1.0, 0.0},
       {"dead_zone.m_l", "", 1e-3, 1e3, 1.0, 0.0},
       {"dead_zone.m_r", "", 1e-3, 1e3, 1.0, 0.0},
-      {"valve_time_constant_s", "s", 1e-5, 10.0, 1e-2, 5e-3},
+      {"valve_time_constant_s", "s", 1e-4, 10.0, 1e-2, 5e-3},
       {"coulomb_friction_N", "N", 0.0, 1e8, 10.0, 0.0},
   };
   return t;
@@ -267,7 +267,8 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
       const auto& t = identifiable_parameters();
       for (int k = 0; k < p; ++k) {
         const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
-        problem.SetParameterLowerBound(theta.data(), k, (t[i].lo - m.p0[i]) / m.scale[i]);
+        const double lo = i == 14 ? std::max(t[i].lo, m.dt) : t[i].lo;  // a valve RK4 at dt resolves
+        problem.SetParameterLowerBound(theta.data(), k, (lo - m.p0[i]) / m.scale[i]);
         problem.SetParameterUpperBound(theta.data(), k, (t[i].hi - m.p0[i]) / m.scale[i]);
       }
     }

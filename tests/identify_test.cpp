@@ -61,11 +61,11 @@ Config config_of(const nlohmann::json& j) { return parse_config(j, "rig.json"); 
 
 /// The start of a fit: every free parameter off its true value.
 nlohmann::json start_json(nlohmann::json j) {
-  j["plant"]["kv"] = 3.6e-6;
-  j["plant"]["beta"] = 8.5e8;
-  j["plant"]["valve_time_constant_s"] = 0.007;
-  j["plant"]["coulomb_friction_N"] = 150.0;
-  j["plant"]["dead_zone"]["delta_r"] = 1.3;
+  j["plant"]["kv"] = 3.9e-6;
+  j["plant"]["beta"] = 9.8e8;
+  j["plant"]["valve_time_constant_s"] = 0.008;
+  j["plant"]["coulomb_friction_N"] = 100.0;
+  j["plant"]["dead_zone"]["delta_r"] = 1.2;
   return j;
 }
 

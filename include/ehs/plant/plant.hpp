@@ -70,7 +70,7 @@ struct BasicPlantParams {
   SupplyFluctuation supply;
   S valve_time_constant_s{0.0};             ///< tau of the first-order valve, s (0 = ideal valve)
   S coulomb_friction_N{0.0};                ///< Coulomb friction force Fc, N (0 = none)
-  double coulomb_friction_width_mps = 1e-3;  ///< smoothing width wf of tanh(x'/wf), m/s
+  double coulomb_friction_width_mps = 1e-2;  ///< smoothing width wf of tanh(x'/wf), m/s
 };
 using PlantParams = BasicPlantParams<double>;
 

@@ -113,7 +113,7 @@ set_target_properties(ehs_batch PROPERTIES EXPORT_NAME batch)
 set_target_properties(ehs_sweep PROPERTIES EXPORT_NAME sweep)
 set_target_properties(ehs_report PROPERTIES EXPORT_NAME report)
 set_target_properties(ehs_dakota PROPERTIES EXPORT_NAME dakota)
-install(TARGETS ehs ehs_optimizers ehs_tune ehs_batch ehs_sweep ehs_report ehs_dakota
+install(TARGETS ehs ehs_optimizers ehs_tune ehs_batch ehs_sweep ehs_report ehs_dakota ehs_identify
         EXPORT ehstuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

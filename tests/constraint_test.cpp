@@ -68,9 +68,14 @@ TEST_P(ConstraintHolds, AtTheReturnedPointByReSimulation) {
   EXPECT_GT(u["tuned"]["metrics"]["chattering"].get<double>(), 1.5 * limit) << m;
   // And it does no worse than the (feasible) start within the limit; the local methods improve
   // on it (60 evaluations are ISRES's first population only).
-  if (m == "isres") EXPECT_LE(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>());
-  else EXPECT_LT(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>()) << m;
-  if (m == "bobyqa") EXPECT_NE(d["stop_reason"].get<std::string>().find("auglag(bobyqa)"), std::string::npos);
+  if (m == "isres") {
+    EXPECT_LE(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>());
+  } else {
+    EXPECT_LT(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>()) << m;
+  }
+  if (m == "bobyqa") {
+    EXPECT_NE(d["stop_reason"].get<std::string>().find("auglag(bobyqa)"), std::string::npos);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ConstraintHolds, ::testing::Values("cobyla", "isres", "bobyqa"));

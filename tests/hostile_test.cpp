@@ -218,6 +218,25 @@ TEST_F(Hostile, JobsFilesAreStrictToo) {
 
 // --- outputs ---
 
+TEST_F(Hostile, BatchOutputNamesThatAreSpecialFilesAreRefusedBeforeAnyWork) {
+  // A job output (or the summary) inside --out-dir that is a FIFO is refused at once: no job
+  // runs, nothing is written, the FIFO stays.
+  const fs::path out = tmp.path() / "batchout";
+  fs::create_directories(out);
+  const std::string jobs = (kSource / "configs" / "batch" / "smoke.json").string();
+  for (const std::string name : {"sm_sat_equal.cobyla.s0.json", "summary.md"}) {
+    const fs::path f = out / name;
+    ASSERT_EQ(::mkfifo(f.c_str(), 0644), 0) << std::strerror(errno);
+    const Cli r = run({"batch", jobs, "--out-dir", out.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--out-dir: " + f.string() + ": is a FIFO"), std::string::npos) << r.err;
+    EXPECT_EQ(listing(out), std::vector<std::string>{name}) << "a job ran or wrote";
+    EXPECT_TRUE(fs::is_fifo(f));
+    fs::remove(f);
+  }
+}
+
 TEST_F(Hostile, OutputsNeverReplaceSpecialFilesAndAreCheckedBeforeAnyWork) {
   const std::string good = kGood.string();
   struct Out {
@@ -264,7 +283,7 @@ TEST_F(Hostile, SymlinkToARegularFileIsFollowed) {
   const Cli r = run({"simulate", kGood.string(), "--trace", link.string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(link)) << "the symlink was replaced";
-  EXPECT_EQ(slurp(target).rfind("t,x,x_d,e,de,u,v,Ps\n", 0), 0u);
+  EXPECT_EQ(slurp(target).rfind("t,x,x_d,e,de,u,v,Ps,", 0), 0u);
 }
 
 TEST_F(Hostile, ErrorAtTuningStartLeavesNoFolderBehind) {

@@ -204,7 +204,9 @@ TEST(Identify, EstimatesAreWithinThreeStandardErrorsOfTheTruth) {
       for (std::size_t j = 0; j < r.correlation.size(); ++j) {
         EXPECT_NEAR(r.correlation[i][j], r.correlation[j][i], 1e-12);
         EXPECT_LE(std::fabs(r.correlation[i][j]), 1.0 + 1e-12);
-        if (i == j) EXPECT_NEAR(r.correlation[i][j], 1.0, 1e-12);
+        if (i == j) {
+          EXPECT_NEAR(r.correlation[i][j], 1.0, 1e-12);
+        }
       }
   }
 }

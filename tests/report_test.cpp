@@ -1,5 +1,7 @@
 // `ehstune report`: a folder with report.md, report.html (images inline) and gnuplot PNG/SVG plots.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <cmath>
@@ -520,7 +522,8 @@ TEST_F(Report, SensitivityIsExplainedNextToItsColumn) {
   EXPECT_NE(between.find("spread = (largest - smallest of those 8 MSEs) / the MSE at the nominal kv"), std::string::npos);
   const auto rows = table_after(md, "## Tuned results");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].back(), "kv sensitivity (spread)");
+  // The column itself (the constraints column of constrained tuning follows it).
+  EXPECT_NE(std::find(rows[0].begin(), rows[0].end(), "kv sensitivity (spread)"), rows[0].end());
 }
 
 /// Blocks of a plot data file: the rows of each gnuplot index, as (x, y) pairs.

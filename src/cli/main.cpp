@@ -390,6 +390,8 @@ std::string unfinished_list(const ehs::Batch& b, const ehs::BatchReport& r, cons
 }
 
 /// `ehstune batch JOBS --merge`: the summary of every shard's outputs.
+void check_batch_outputs(const ehs::Batch& b, const std::string& stem, const std::string& option);
+
 int cmd_batch_merge(const ehs::Batch& b, const BatchArgs& a) {
   const ehs::BatchReport r = ehs::merge_batch(b);
   const auto left = ehs::unfinished_jobs(r);
@@ -503,7 +505,10 @@ int cmd_batch_mpi(const BatchArgs& a) {
       b = ehs::shard_of(b, sh);
       stem = "summary.shard-" + ehs::shard_name(sh);
     }
-    if (s.rank() == 0) ehs::check_out_dir(b.out_dir);
+    if (s.rank() == 0) {
+      ehs::check_output_dir(b.out_dir, a.out_dir.empty() ? "out_dir" : "--out-dir");
+      check_batch_outputs(b, stem, a.out_dir.empty() ? "out_dir" : "--out-dir");
+    }
   });
   if (rc) return rc;
   const int threads = a.threads > 0 ? a.threads : ehs::mpi::threads_per_rank(s);
@@ -611,6 +616,14 @@ int cmd_batch_mpi(const BatchArgs& a) {
 }
 #endif
 
+/// Every file the batch (or shard) will write, checked before any work: a job output or summary
+/// name in out_dir that is a FIFO, device or socket is refused at once, not after the run.
+void check_batch_outputs(const ehs::Batch& b, const std::string& stem, const std::string& option) {
+  const std::filesystem::path dir(b.out_dir);
+  for (const auto& j : b.jobs) ehs::check_output_file((dir / (j.name + ".json")).string(), option);
+  for (const char* ext : {".json", ".md"}) ehs::check_output_file((dir / (stem + ext)).string(), option);
+}
+
 int cmd_batch(const BatchArgs& a) {
 #ifdef EHS_WITH_MPI
   if (mpi_parallel()) return cmd_batch_mpi(a);
@@ -618,10 +631,20 @@ int cmd_batch(const BatchArgs& a) {
   ehs::Batch b = ehs::load_batch(a.file);  // validates everything before any work
   if (!a.out_dir.empty()) b.out_dir = a.out_dir;
   ehs::check_output_dir(b.out_dir, a.out_dir.empty() ? "out_dir" : "--out-dir");
-  if (a.merge) return cmd_batch_merge(b, a);
-  if (a.shard.empty()) return batch_exit_code(b, run_batch_cli(b, a));
+  const std::string option = a.out_dir.empty() ? "out_dir" : "--out-dir";
+  if (a.merge) {
+    ehs::Batch summary_only = b;
+    summary_only.jobs.clear();
+    check_batch_outputs(summary_only, "summary", option);
+    return cmd_batch_merge(b, a);
+  }
+  if (a.shard.empty()) {
+    check_batch_outputs(b, "summary", option);
+    return batch_exit_code(b, run_batch_cli(b, a));
+  }
   const ehs::Shard sh = ehs::parse_shard(a.shard);
   const ehs::Batch part = ehs::shard_of(b, sh);
+  check_batch_outputs(part, "summary.shard-" + ehs::shard_name(sh), option);
   if (!a.quiet)
     std::fprintf(stderr, "shard %d/%d: %zu of %zu jobs (assigned by the hash of their names)\n", sh.index, sh.count,
                  part.jobs.size(), b.jobs.size());

@@ -166,7 +166,7 @@ struct TraceRow {
 };
 
 /// Most rows a trace may hold (simulate_trace throws std::length_error beyond; the CLI says
-/// so at /simulation/horizon_s before the run): 10^6 rows, 64 MB in memory, ~150 MB of CSV.
+/// so at /simulation/horizon_s before the run): 10^6 rows, 104 MB in memory (13 doubles a row), ~300 MB of CSV.
 inline constexpr std::size_t kMaxTraceRows = 1000000;
 
 /// double-precision entry points (compiled once in src/sim/simulator.cpp).

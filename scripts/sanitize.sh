@@ -25,4 +25,7 @@ cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # OctaveFis runs an external program (Octave) for ~2 CPU minutes; the sanitizers add nothing there.
-ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^OctaveFis[.]' "$@"
+# The two statistical identification tests repeat fits the other Identify tests already run
+# under the sanitizers (190 s and 43 s here, instead of 8 s and 2 s).
+ctest --test-dir build-asan --output-on-failure -j"$jobs" \
+  -E '^(OctaveFis[.]|Identify[.]StandardErrorsShrinkWithMoreData|Identify[.]EstimatesAreWithinThreeStandardErrorsOfTheTruth)' "$@"

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include <sys/stat.h>
+
 #include "cli_util.hpp"
 #include "ehs/config/config.hpp"
 #include "ehs/identify/identify.hpp"
@@ -306,6 +308,24 @@ TEST(IdentifyCli, BadDataIsOneLineExitTwoAndNoOutput) {
   const Cli b = ehs_test::run_cli({"identify", "rig.json", "--data", "bad.csv", "--free", "kv,rho"}, tmp.path());
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_NE(b.err.find("--free: \"rho\" is not a parameter identify can fit"), std::string::npos) << b.err;
+}
+
+TEST(IdentifyCli, SpecialFilesAreRefusedAtOnceAndLeftAlone) {
+  TempDir tmp;
+  ehs_test::spit(tmp.path() / "rig.json", rig_json(2.0).dump(1));
+  std::string csv = "t,u,x\n";
+  for (int i = 0; i < 200; ++i) csv += std::to_string(i * 0.001) + ",0.5,0\n";
+  ehs_test::spit(tmp.path() / "ok.csv", csv);
+  const auto fifo = tmp.path() / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const Cli a = ehs_test::run_cli({"identify", "rig.json", "--data", "fifo"}, tmp.path());
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_EQ(a.err, "ehstune: error: fifo: is not a regular file (expected a CSV file)\n");
+  const Cli b = ehs_test::run_cli({"identify", "rig.json", "--data", "ok.csv", "--out", "fifo"}, tmp.path());
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("--out: fifo: is a FIFO"), std::string::npos) << b.err;
+  EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 }
 
 }  // namespace

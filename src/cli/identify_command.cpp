@@ -5,6 +5,7 @@
 
 #include "ehs/config/config.hpp"
 #include "ehs/io/atomic_file.hpp"
+#include "ehs/io/input_file.hpp"
 
 namespace ehs::cli {
 
@@ -39,6 +40,7 @@ int run_identify(IdentifyArgs& a) {
   }
   std::string why;
   if (!a.options.is_valid(&why)) throw ConfigError(why);
+  if (!a.out.empty()) check_output_file(a.out, "--out");  // before any work
   const Config base = load_config(a.config);
   std::vector<Record> data, validation;
   for (const auto& f : a.data) data.push_back(read_record(f));

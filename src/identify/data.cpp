@@ -16,7 +16,7 @@ namespace ehs {
 
 namespace {
 
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(2) << 30;  // 2 GiB
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(512) << 20;  // 512 MiB
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -155,7 +155,7 @@ Record read_record(const std::string& file) {
   if (::stat(file.c_str(), &st) != 0) throw DataError(file + ": cannot read (" + std::string(std::strerror(errno)) + ")");
   if (!S_ISREG(st.st_mode)) throw DataError(file + ": is not a regular file (expected a CSV file)");
   if (static_cast<std::uintmax_t>(st.st_size) > kMaxFileBytes)
-    throw DataError(file + ": is " + std::to_string(st.st_size) + " bytes (expected at most 2 GiB)");
+    throw DataError(file + ": is " + std::to_string(st.st_size) + " bytes (expected at most 512 MiB)");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw DataError(file + ": cannot open for reading");
   std::ostringstream ss;

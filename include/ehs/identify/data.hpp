@@ -36,7 +36,7 @@ struct Record {
 
 inline constexpr double kMinRateHz = 100.0;         ///< slowest sample rate accepted
 inline constexpr std::size_t kMinSamples = 100;     ///< shortest record accepted
-inline constexpr std::size_t kMaxSamples = 20000000;///< longest record accepted (20 M rows)
+inline constexpr std::size_t kMaxSamples = 5000000;  ///< longest record accepted (5 M rows: 83 min at 1 kHz)
 
 /// Reads and checks one record.
 Record read_record(const std::string& file);

@@ -358,6 +358,34 @@ Eigen::MatrixXd reduced_information(const Model& m, std::vector<double>& theta, 
 }
 
 
+/// The model of `base`'s plant with the free parameters of `o` (checked by the caller):
+/// start values inside their bounds (a 0 that the bounds exclude starts at zero_start), search
+/// scales, and the optional terms on where they are free.
+Model make_model(const Config& base, const IdentifyOptions& o) {
+  const auto& table = identifiable_parameters();
+  Model m;
+  m.base = base.spec.plant;
+  m.hold = o.hold;
+  m.dt = base.spec.sim.dt;
+  m.p0.assign(table.size(), 0.0);
+  m.scale.assign(table.size(), 1.0);
+  for (const auto& name : o.free) {
+    const int i = param_index(name);
+    const auto iu = static_cast<std::size_t>(i);
+    double v = param_value(m.base, i);
+    if (v < table[iu].lo || v > table[iu].hi) v = v < table[iu].lo ? std::max(table[iu].lo, table[iu].zero_start) : table[iu].hi;
+    if (v == 0.0 && table[iu].zero_start > 0) v = table[iu].zero_start;
+    m.p0[iu] = v;
+    m.scale[iu] = v != 0.0 ? std::fabs(v) : table[iu].zero_scale;
+    m.active.push_back(i);
+  }
+  auto is_free = [&](const char* n) { return std::find(o.free.begin(), o.free.end(), n) != o.free.end(); };
+  m.friction = m.base.coulomb_friction_N != 0.0 || is_free("coulomb_friction_N");
+  m.valve = m.base.valve_time_constant_s > 0.0 || is_free("valve_time_constant_s");
+  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[14];
+  return m;
+}
+
 }  // namespace
 
 bool IdentifyOptions::is_valid(std::string* why) const {
@@ -413,27 +441,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     res.validation_source.push_back(r.file);
   }
 
-  Model m;
-  m.base = base.spec.plant;
-  m.hold = o.hold;
-  m.dt = base.spec.sim.dt;
-  m.p0.assign(table.size(), 0.0);
-  m.scale.assign(table.size(), 1.0);
-  for (const auto& name : o.free) {
-    const int i = param_index(name);
-    const auto iu = static_cast<std::size_t>(i);
-    double v = param_value(m.base, i);
-    if (v < table[iu].lo || v > table[iu].hi) v = v < table[iu].lo ? std::max(table[iu].lo, table[iu].zero_start) : table[iu].hi;
-    if (v == 0.0 && table[iu].zero_start > 0) v = table[iu].zero_start;
-    m.p0[iu] = v;
-    m.scale[iu] = v != 0.0 ? std::fabs(v) : table[iu].zero_scale;
-    m.active.push_back(i);
-  }
-  m.friction = m.base.coulomb_friction_N != 0.0 ||
-               std::find(o.free.begin(), o.free.end(), "coulomb_friction_N") != o.free.end();
-  m.valve = m.base.valve_time_constant_s > 0.0 ||
-            std::find(o.free.begin(), o.free.end(), "valve_time_constant_s") != o.free.end();
-  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[14];
+  Model m = make_model(base, o);
 
   std::vector<const Record*> fit_ptrs, val_ptrs;
   for (const auto& r : fit_parts) fit_ptrs.push_back(&r);
@@ -721,28 +729,9 @@ nlohmann::json to_json(const IdentifyResult& r, const IdentifyOptions& o) {
 }
 
 double jacobian_check(const Config& base, const Record& r, const IdentifyOptions& o, double segment_index_fraction) {
-  const auto& table = identifiable_parameters();
-  Model m;
-  m.base = base.spec.plant;
-  m.hold = o.hold;
-  m.dt = base.spec.sim.dt;
-  m.p0.assign(table.size(), 0.0);
-  m.scale.assign(table.size(), 1.0);
-  for (const auto& name : o.free) {
-    const int i = param_index(name);
-    if (i < 0) throw ConfigError("jacobian_check: unknown parameter " + name);
-    const auto iu = static_cast<std::size_t>(i);
-    double v = param_value(m.base, i);
-    if (v == 0.0 && table[iu].zero_start > 0) v = table[iu].zero_start;
-    m.p0[iu] = v;
-    m.scale[iu] = v != 0.0 ? std::fabs(v) : table[iu].zero_scale;
-    m.active.push_back(i);
-  }
-  m.friction = m.base.coulomb_friction_N != 0.0 ||
-               std::find(o.free.begin(), o.free.end(), "coulomb_friction_N") != o.free.end();
-  m.valve = m.base.valve_time_constant_s > 0.0 ||
-            std::find(o.free.begin(), o.free.end(), "valve_time_constant_s") != o.free.end();
-  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[14];
+  std::string why;
+  if (!o.is_valid(&why)) throw ConfigError(why);
+  Model m = make_model(base, o);
   std::vector<Segment> segs = make_segments({&r}, o.segment_s, m.base.u_max);
   Segment& s = segs[std::min(segs.size() - 1, static_cast<std::size_t>(segment_index_fraction * segs.size()))];
   std::vector<double> theta(m.active.size(), 0.01);

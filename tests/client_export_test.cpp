@@ -56,6 +56,19 @@ std::vector<Case> octave_cases() {
   return out;
 }
 
+/// max_k |a[k] - b[k]| and where it is (a NaN counts as the worst).
+double worst_difference(const std::vector<double>& a, const std::vector<double>& b, std::size_t& at) {
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double diff = std::fabs(a[k] - b[k]);
+    if (!(diff <= worst)) {
+      worst = diff;
+      at = k;
+    }
+  }
+  return worst;
+}
+
 /// Inputs of one axis: a grid from 0.6 spans below c_1 to 0.6 above c_N, every centre, points
 /// just beside each centre, midpoints, 100 spans out, and far out (1e3 and 1e5 x the outer centre).
 std::vector<double> axis(const std::vector<double>& c, int n) {
@@ -179,15 +192,8 @@ TEST(OctaveFis, ReadfisAndEvalfisMatchTheCompensator) {
     if (cs[i].spec.rules == RuleBase::paired) {
       EXPECT_GE(p.no_rule, 200) << cs[i].name;
     }
-    double worst = 0;
     std::size_t at = 0;
-    for (std::size_t k = 0; k < y.size(); ++k) {
-      const double diff = std::fabs(y[k] - p.d[k]);
-      if (!(diff <= worst)) {
-        worst = diff;
-        at = k;
-      }
-    }
+    const double worst = worst_difference(y, p.d, at);
     EXPECT_LE(worst, 1e-12 * p.max_abs_d) << cs[i].name << ": at e=" << p.e[at] << " de=" << p.de[at]
                                           << " Octave " << y[at] << ", ehstune " << p.d[at];
     std::printf("[ octave   ] %-32s %zu points (%d where no tuned rule fires), max |diff| = %.3g (max|D| = %.6g)\n",
@@ -212,15 +218,8 @@ TEST(FuzzyliteCli, DefaultToleranceMatchesTheCompensator) {
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
     const std::vector<double> y = read_values(base.string() + ".out");
     ASSERT_EQ(y.size(), p.d.size()) << c.name;
-    double worst = 0;
     std::size_t at = 0;
-    for (std::size_t k = 0; k < y.size(); ++k) {
-      const double diff = std::fabs(y[k] - p.d[k]);
-      if (!(diff <= worst)) {
-        worst = diff;
-        at = k;
-      }
-    }
+    const double worst = worst_difference(y, p.d, at);
     EXPECT_LE(worst, 1e-9 * p.max_abs_d) << c.name << ": at e=" << p.e[at] << " de=" << p.de[at] << " fuzzylite "
                                          << y[at] << ", ehstune " << p.d[at];
     std::printf("[ fuzzylite] %-32s %zu points, max |diff| = %.3g (max|D| = %.6g)\n", c.name.c_str(), y.size(), worst,

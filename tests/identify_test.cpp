@@ -320,7 +320,7 @@ TEST(IdentifyCli, SpecialFilesAreRefusedAtOnceAndLeftAlone) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const Cli a = ehs_test::run_cli({"identify", "rig.json", "--data", "fifo"}, tmp.path());
   EXPECT_EQ(a.exit_code, 2);
-  EXPECT_EQ(a.err, "ehstune: error: fifo: is not a regular file (expected a CSV file)\n");
+  EXPECT_EQ(a.err, "ehstune: error: fifo: cannot be read: is a FIFO (expected a CSV file)\n");
   const Cli b = ehs_test::run_cli({"identify", "rig.json", "--data", "ok.csv", "--out", "fifo"}, tmp.path());
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_NE(b.err.find("--out: fifo: is a FIFO"), std::string::npos) << b.err;

@@ -115,7 +115,7 @@ TEST(PlantTerms, SpoolIsTheExactFirstOrderResponse) {
     const ValveStages<double> v = valve_stages(dz, s, u, eh, e1);
     const double exact = u * (1.0 - std::exp(-n * dt / tau));
     EXPECT_NEAR(s, exact, 1e-14) << n;
-    EXPECT_EQ(v.v1, dead_zone(s, dz));
+    EXPECT_NEAR(v.v1, dead_zone(exact, dz), 1e-14) << n;  // the stage command at the step's end
   }
 }
 

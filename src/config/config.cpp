@@ -318,9 +318,9 @@ static PlantParams parse_plant(JsonReader r) {
   }
   p.supply = parse_supply(r.object("supply_fluctuation"));
   // Optional terms of real rigs (plant.hpp), off by default.
-  p.valve_time_constant_s = r.number("valve_time_constant_s", 0.0, {0.0, 10.0, false, false});
-  p.coulomb_friction_N = r.number("coulomb_friction_N", 0.0, {0.0, 1e9, false, false});
-  p.coulomb_friction_width_mps = r.number("coulomb_friction_width_mps", 1e-2, {0.0, 1e3, true, false});
+  p.valve_time_constant_s = r.number("valve_time_constant_s", p.valve_time_constant_s, {0.0, 10.0, false, false});
+  p.coulomb_friction_N = r.number("coulomb_friction_N", p.coulomb_friction_N, {0.0, 1e9, false, false});
+  p.coulomb_friction_width_mps = r.number("coulomb_friction_width_mps", p.coulomb_friction_width_mps, {0.0, 1e3, true, false});
   r.finish();
   // Each parameter is positive and finite, but together they can still overflow or underflow
   // (Mt = 1e-320 makes a1 infinite, kv = 1e-320 makes b zero): reject what the model cannot use.
@@ -643,7 +643,7 @@ nlohmann::json to_json(const Config& c) {
                                         {"frequency_hz", p.supply.frequency_hz}, {"phase", p.supply.phase},
                                         {"hold_s", p.supply.hold_s}, {"seed", p.supply.seed}}}};
   // The optional terms only when used, so the study's configs (and their hashes) stay as they were.
-  if (!standard_plant(p) || p.coulomb_friction_width_mps != 1e-2) {
+  if (!standard_plant(p) || p.coulomb_friction_width_mps != PlantParams{}.coulomb_friction_width_mps) {
     j["plant"]["valve_time_constant_s"] = p.valve_time_constant_s;
     j["plant"]["coulomb_friction_N"] = p.coulomb_friction_N;
     j["plant"]["coulomb_friction_width_mps"] = p.coulomb_friction_width_mps;

@@ -18,13 +18,6 @@ struct Line {
   std::string text;
 };
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n\v\f");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n\v\f");
-  return s.substr(b, e - b + 1);
-}
-
 std::vector<std::string> split_ws(const std::string& s) {
   std::istringstream is(s);
   std::vector<std::string> t;

@@ -18,14 +18,21 @@ double scenario_cost(const Metrics& m, const ObjectiveSpec& o, double horizon_s)
   return std::isfinite(c) ? c : 2.0 * o.divergence_penalty;
 }
 
+namespace {
+
+/// Sum in order, divided by the count (the one mean of costs and of replicas).
+double mean_of(std::span<const double> v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+}  // namespace
+
 double aggregate_costs(std::span<const double> costs, const ObjectiveSpec& o) {
   if (costs.empty()) return 0.0;
   switch (o.aggregate) {
-    case Aggregate::mean: {
-      double s = 0;
-      for (double c : costs) s += c;
-      return s / static_cast<double>(costs.size());
-    }
+    case Aggregate::mean: return mean_of(costs);
     case Aggregate::max: return *std::max_element(costs.begin(), costs.end());
     case Aggregate::cvar: {
       std::vector<double> v(costs.begin(), costs.end());
@@ -79,11 +86,7 @@ std::vector<double> fresh_perturbations(int n, std::uint64_t seed, const std::ve
 double aggregate_replicas(std::span<const double> v, ReplicaAggregate a) {
   if (v.empty()) return 0.0;
   switch (a) {
-    case ReplicaAggregate::mean: {
-      double s = 0;
-      for (double x : v) s += x;
-      return s / static_cast<double>(v.size());
-    }
+    case ReplicaAggregate::mean: return mean_of(v);
     case ReplicaAggregate::max: return *std::max_element(v.begin(), v.end());
     case ReplicaAggregate::median: {
       std::vector<double> w(v.begin(), v.end());
@@ -118,7 +121,7 @@ Metrics Evaluator::simulate_one(std::span<const double> x, std::size_t scenario)
   return simulate_metrics(scenarios_[scenario], &comp);
 }
 
-double Evaluator::objective_of(const std::vector<Metrics>& per_scenario) const {
+double Evaluator::objective_of(std::span<const Metrics> per_scenario) const {
   std::vector<double> costs(per_scenario.size());
   for (std::size_t s = 0; s < per_scenario.size(); ++s)
     costs[s] = scenario_cost(per_scenario[s], objective_, scenarios_[s].sim.horizon_s);
@@ -172,7 +175,7 @@ std::vector<Evaluation> Evaluator::evaluate_comps(const std::vector<const TskCom
     const Metrics* base = all.data() + c * R;
     e.scenarios.assign(base, base + S);
     for (std::size_t r = 0; r < K; ++r) {
-      const std::vector<Metrics> per(base + r * S, base + (r + 1) * S);
+      const std::span<const Metrics> per(base + r * S, S);
       for (const Metrics& m : per) e.any_diverged |= m.diverged;
       e.replica_objectives.push_back(objective_of(per));
       e.replica_metrics.push_back(mean_metrics(per.data(), per.size()));

@@ -1,29 +1,19 @@
 #include "ehs/identify/data.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "ehs/config/json_reader.hpp"
 #include "ehs/core/format.hpp"
+#include "ehs/io/input_file.hpp"
 
 namespace ehs {
 
 namespace {
 
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(512) << 20;  // 512 MiB
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+constexpr std::size_t kMaxFileBytes = std::size_t{512} << 20;  // 512 MiB
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -34,10 +24,7 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-std::string quote(const std::string& s) {
-  std::string q = one_line(s.size() > 40 ? s.substr(0, 40) + "..." : s);
-  return "\"" + q + "\"";
-}
+std::string quote(const std::string& s) { return "\"" + one_line(clip(s)) + "\""; }
 
 /// A finite decimal number, the whole cell.
 bool parse_number(const std::string& s, double& v) {
@@ -151,17 +138,7 @@ Record parse_record(const std::string& text, const std::string& file) {
 }
 
 Record read_record(const std::string& file) {
-  struct stat st{};
-  if (::stat(file.c_str(), &st) != 0) throw DataError(file + ": cannot read (" + std::string(std::strerror(errno)) + ")");
-  if (!S_ISREG(st.st_mode)) throw DataError(file + ": is not a regular file (expected a CSV file)");
-  if (static_cast<std::uintmax_t>(st.st_size) > kMaxFileBytes)
-    throw DataError(file + ": is " + std::to_string(st.st_size) + " bytes (expected at most 512 MiB)");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw DataError(file + ": cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw DataError(file + ": read error");
-  return parse_record(ss.str(), file);
+  return parse_record(read_input_file(file, "a CSV file", kMaxFileBytes), file);
 }
 
 void split_record(const Record& r, double fraction, Record& fit, Record& held_out) {

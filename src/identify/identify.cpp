@@ -1,7 +1,6 @@
 #include "ehs/identify/identify.hpp"
 
 #include <ceres/ceres.h>
-#include <omp.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -117,7 +116,7 @@ struct Model {
     return r.Ps[i] + frac * (r.Ps[i + 1] - r.Ps[i]);
   }
 
-  /// Integrates segment s with parameters p from state `init`; calls out(i, X) at every sample.
+  /// Integrates segment s with parameters p from state `init`; calls out(i, X, c) at every sample (c: the coefficients of p).
   template <class T, class Out>
   void run(const Segment& s, const BasicPlantParams<T>& p, const T* init, Out&& out) const {
     using std::exp;
@@ -128,7 +127,7 @@ struct Model {
     T eh(0.0), e1(0.0);
     double hs_last = -1.0;
     for (std::size_t i = s.i0; i < s.i1; ++i) {
-      out(i, X);
+      out(i, X, c);
       if (i + 1 == s.i1) break;
       const double h = r.t[i + 1] - r.t[i];
       const int m = std::max(1, static_cast<int>(std::lround(h / dt)));
@@ -184,10 +183,9 @@ struct SegmentCost {
   bool operator()(T const* const* blocks, T* res) const {
     const BasicPlantParams<T> p = m->params(blocks[0]);
     const Record& r = *s->rec;
-    const BasicPlantCoefficients<T> c = coefficients(p, m->friction);
     std::size_t k = 0;
     bool finite = true;
-    m->run(s[0], p, blocks[1], [&](std::size_t i, const PlantState<T>& X) {
+    m->run(s[0], p, blocks[1], [&](std::size_t i, const PlantState<T>& X, const BasicPlantCoefficients<T>& c) {
       res[k++] = (X[0] - r.x[i]) / m->sigma[kX];
       if (!r.v.empty()) res[k++] = (X[1] - r.v[i]) / m->sigma[kV];
       if (!r.PL.empty()) res[k++] = (plant_load_pressure(p, c, X) - r.PL[i]) / m->sigma[kPL];
@@ -310,11 +308,10 @@ void evaluate(const Model& m, const std::vector<double>& theta, const std::vecto
   sumsq = {0, 0, 0};
   count = {0, 0, 0};
   const BasicPlantParams<double> p = m.params(theta.data());
-  const BasicPlantCoefficients<double> c = coefficients(p, m.friction);
   for (std::size_t k = 0; k < segs.size(); ++k) {
     const Segment& s = segs[k];
     const Record& r = *s.rec;
-    m.run(s, p, s.init.data(), [&](std::size_t i, const PlantState<double>& X) {
+    m.run(s, p, s.init.data(), [&](std::size_t i, const PlantState<double>& X, const PlantCoefficients& c) {
       const double ex = X[0] - r.x[i];
       sumsq[kX] += ex * ex, ++count[kX];
       if (!r.v.empty()) sumsq[kV] += (X[1] - r.v[i]) * (X[1] - r.v[i]), ++count[kV];
@@ -656,7 +653,6 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     res.validation = channels(ss, cnt, val_ptrs);
     traces(vs, mx, "validation");
   }
-  res.cost = 0.5 * ss[kX];
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
   return res;
 }
@@ -777,7 +773,7 @@ std::vector<double> replay_positions(const PlantParams& p, const Record& r, Inpu
   m.valve = p.valve_time_constant_s > 0.0;
   Segment s{&r, 0, r.size(), {x0[0], x0[1], x0[2], saturate(r.u[0], p.u_max)}};
   std::vector<double> out;
-  m.run(s, plant_as<double>(p), s.init.data(), [&](std::size_t, const PlantState<double>& X) { out.push_back(X[0]); });
+  m.run(s, plant_as<double>(p), s.init.data(), [&](std::size_t, const PlantState<double>& X, const PlantCoefficients&) { out.push_back(X[0]); });
   return out;
 }
 

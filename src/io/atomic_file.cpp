@@ -55,7 +55,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   } undo{made};
   std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw OutputError(path + ": cannot be written: " + std::strerror(errno));
+  if (fd < 0) throw OutputError(path + ": cannot be written: " + std::strerror(errno), errno);
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -65,7 +65,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
       const int err = errno;
       ::close(fd);
       ::unlink(tmpl.c_str());
-      throw OutputError(path + ": cannot be written: " + std::strerror(err));
+      throw OutputError(path + ": cannot be written: " + std::strerror(err), err);
     }
     p += n;
     left -= static_cast<std::size_t>(n);
@@ -73,7 +73,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const int err = errno;
     ::unlink(tmpl.c_str());
-    throw OutputError(path + ": cannot be written: " + std::strerror(err));
+    throw OutputError(path + ": cannot be written: " + std::strerror(err), err);
   }
   ::chmod(tmpl.c_str(), 0644);
   try {
@@ -85,7 +85,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (std::rename(tmpl.c_str(), real.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmpl.c_str());
-    throw OutputError(path + ": cannot be written: " + std::strerror(err));
+    throw OutputError(path + ": cannot be written: " + std::strerror(err), err);
   }
   undo.armed = false;
 }
@@ -120,14 +120,14 @@ void write_dir_atomic(const std::string& out_dir, const std::string& option,
     ::chmod(tmpl.c_str(), 0755);
     if (!fs::exists(out)) {
       if (std::rename(tmpl.c_str(), clean.c_str()) != 0)
-        throw OutputError(clean + ": cannot be written: " + std::strerror(errno));
+        throw OutputError(clean + ": cannot be written: " + std::strerror(errno), errno);
     } else {
       // An existing folder keeps what else it holds; each new file replaces its namesake.
       for (const auto& e : fs::directory_iterator(tmpl)) {
         const fs::path to = out / e.path().filename();
         output_target(to.string());
         if (std::rename(e.path().c_str(), to.c_str()) != 0)
-          throw OutputError(to.string() + ": cannot be written: " + std::strerror(errno));
+          throw OutputError(to.string() + ": cannot be written: " + std::strerror(errno), errno);
       }
       fs::remove(tmpl, ec);
     }
@@ -137,14 +137,14 @@ void write_dir_atomic(const std::string& out_dir, const std::string& option,
   } catch (...) {
     // A failure on a (nearly) full file system is an output error, whatever the writer said
     // (gnuplot only says it could not write a PNG): less than 64 KiB left where it wrote.
-    // Or a writer that says ENOSPC itself (a large PNG can fail with more than that left).
+    // Or a write of ours that failed with ENOSPC (a large PNG can fail with more than that left).
     struct statvfs vs {};
     bool full = (::statvfs(tmpl.c_str(), &vs) == 0 || ::statvfs(existing_dir(parent).c_str(), &vs) == 0) &&
                 static_cast<unsigned long long>(vs.f_bavail) * vs.f_frsize < (64ull << 10);
     try {
       throw;
-    } catch (const std::exception& e) {
-      full = full || std::string(e.what()).find(std::strerror(ENOSPC)) != std::string::npos;
+    } catch (const OutputError& e) {
+      full = full || e.error_number() == ENOSPC;
     } catch (...) {
     }
     undo();

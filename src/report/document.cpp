@@ -4,16 +4,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ehs/core/format.hpp"
+
 namespace ehs::report {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
 
 std::vector<std::string> split_row(const std::string& line) {
   std::vector<std::string> cells;

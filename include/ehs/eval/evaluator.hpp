@@ -90,7 +90,7 @@ class Evaluator {
   std::vector<Metrics> evaluate_spec(const FuzzySpec* f) const;
   /// An arbitrary fuzzy section (or none) on every scenario of every replica, like evaluate(x).
   Evaluation evaluate_replicas(const FuzzySpec* f) const;
-  double objective_of(const std::vector<Metrics>& per_scenario) const;
+  double objective_of(std::span<const Metrics> per_scenario) const;
 
  private:
   bool lanes_ok() const;

@@ -96,7 +96,6 @@ struct IdentifyResult {
   int best_start = 0;
   int segments = 0;
   int iterations = 0;
-  double cost = 0;             ///< final 0.5*sum r^2 (weighted)
   double wall_time_s = 0;
   std::string brief_report() const;
 };

@@ -9,9 +9,16 @@
 
 namespace ehs {
 
+/// An output that cannot be written (exit 3). `error_number()` is the errno of the system call
+/// that failed (ENOSPC: the disk is full), 0 when there was none.
 class OutputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit OutputError(const std::string& what, int error_number = 0)
+      : std::runtime_error(what), error_number_(error_number) {}
+  int error_number() const { return error_number_; }
+
+ private:
+  int error_number_;
 };
 
 /// Writes `content` to `path` atomically; throws OutputError with a one-line message.

@@ -39,6 +39,7 @@ add_library(ehs
   src/sim/simulator.cpp
   src/sim/lanes.cpp
   src/sim/lane_kernel.cpp
+  src/sim/lane_kernel_generic.cpp
   src/sim/metrics.cpp
   src/io/atomic_file.cpp
   src/io/input_file.cpp
@@ -46,6 +47,16 @@ add_library(ehs
   src/tune/parameterization.cpp
 )
 add_library(ehs::ehs ALIAS ehs)
+# The lane kernels of x86-64 (src/sim/lane_kernel.cpp): each file compiled for its instruction
+# set, chosen at run time; the portable kernel above is built on every target.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(ehs PRIVATE src/sim/lane_kernel_sse2.cpp src/sim/lane_kernel_avx2.cpp src/sim/lane_kernel_avx512.cpp)
+  # (-Wno-psabi: 8-lane vectors are passed only between functions forced inline, never by ABI.)
+  set_source_files_properties(src/sim/lane_kernel_generic.cpp src/sim/lane_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+  set_source_files_properties(src/sim/lane_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-psabi")
+  set_source_files_properties(src/sim/lane_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
+  target_compile_definitions(ehs PRIVATE EHS_LANES_X86)
+endif()
 target_include_directories(ehs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(ehs PUBLIC cxx_std_20)

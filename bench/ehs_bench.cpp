@@ -261,7 +261,7 @@ __attribute__((noinline)) double bare_floor(const SimSpec& spec, double v) {
       const double tn = static_cast<double>(n) * dt;
       const double psh = ps_at(tn + 0.5 * dt);
       const double ps1 = ps_at(static_cast<double>(n + 1) * dt);
-      ehs::rk4_step(spec.plant, pc, X, v, dt, ps0, psh, ps1);
+      ehs::rk4_step(pc, X, v, dt, ps0, psh, ps1);
       ps0 = ps1;
     }
   }
@@ -300,7 +300,7 @@ __attribute__((noinline)) double bare_floor_tables(const S& spec, double v) {
     for (int j = 0; j < m; ++j, ++n) {
       const double psh = ps[2 * n + 1];
       const double ps1 = ps[2 * n + 2];
-      ehs::rk4_step(spec.plant, pc, X, v, dt, ps0, psh, ps1);
+      ehs::rk4_step(pc, X, v, dt, ps0, psh, ps1);
       ps0 = ps1;
     }
   }
@@ -333,7 +333,7 @@ void bm_rk4_step(benchmark::State& st, const SimSpec& spec) {
   std::size_t i = 0, n = 0;
   for (auto _ : st) {
     const auto& p = ps[i++ & 1023];
-    ehs::rk4_step(spec.plant, pc, X, v, dt, p[0], p[1], p[2]);
+    ehs::rk4_step(pc, X, v, dt, p[0], p[1], p[2]);
     benchmark::DoNotOptimize(X);
     if (++n == 62830) {  // restart a horizon's worth of steps so the state stays in range
       n = 0;

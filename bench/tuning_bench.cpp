@@ -86,30 +86,19 @@ void BM_LanesFloor(benchmark::State& st, int ops_index) {
   Config c = paper("fl_heuristic.json");
   c.spec.tables = make_tables(c.spec);
   const std::size_t steps = c.spec.last_sample() * static_cast<std::size_t>(c.spec.steps_per_sample());
-  const double* ps = c.spec.tables->ps.data();
   const detail::LaneOps& ops = detail::lane_ops(ops_index);
-  const PlantCoefficients pc = coefficients(c.spec.plant);
-  detail::LaneBlock b{};
+  detail::LaneBatch b;
+  b.n = kMaxLanes;
   for (int l = 0; l < kMaxLanes; ++l) {
-    b.Mt[l] = c.spec.plant.Mt;
-    b.Bt[l] = c.spec.plant.Bt;
-    b.Ks[l] = c.spec.plant.Ks;
-    b.inv_Ap[l] = pc.inv_Ap;
-    b.na0[l] = -pc.a0;
-    b.a1[l] = pc.a1;
-    b.a2[l] = pc.a2;
-    b.bg[l] = pc.b_gain;
+    b.spec[l] = &c.spec;
+    b.coef[l] = loop_coefficients(c.spec);
   }
+  b.shared = c.spec.tables.get();
   double t = 0;
   for (auto _ : st) {
-    for (int l = 0; l < kMaxLanes; ++l) {
-      b.x0[l] = b.x1[l] = b.x2[l] = 0.0;
-      b.v[l] = b.s[l] = 1.0;
-    }
     const auto a = clk::now();
-    for (std::size_t n = 0; n < steps; ++n) ops.step_uniform(b, ps[2 * n], ps[2 * n + 1], ps[2 * n + 2], c.spec.sim.dt);
+    benchmark::DoNotOptimize(ops.plant_steps(b, steps, 1.0));
     t += seconds(a, clk::now()) / kMaxLanes;
-    benchmark::DoNotOptimize(b);
   }
   st.counters["ms_per_sim_floor"] = 1e3 * t / st.iterations();
 }

@@ -12,3 +12,9 @@ target_include_directories(ehs_tests SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIR})
 target_compile_definitions(ehs_tests PRIVATE EHS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EHS_CLI="$<TARGET_FILE:ehstune>")
 add_dependencies(ehs_tests ehstune)
 gtest_discover_tests(ehs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The x86-64 lane kernels built with -mavx2/-mavx512f define only their own symbols
+# (scripts/check-lane-symbols.sh says why).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  add_test(NAME LaneKernels.DefineOnlyTheirOwnSymbols
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-lane-symbols.sh ${PROJECT_BINARY_DIR})
+endif()

@@ -94,7 +94,7 @@ double worst_pressure_excess(const ehs::Config& c, bool& finite_state) {
   std::optional<ehs::TskCompensator<double>> f;
   if (c.fuzzy) f = c.fuzzy->make();
   ehs::simulate<double>(c.spec, f ? &*f : nullptr, [&](const ehs::Sample<double>& s) {
-    const double PL = ehs::load_pressure(c.spec.plant, pc, s.X[0], s.X[1], s.X[2]);
+    const double PL = ehs::load_pressure(pc, s.X[0], s.X[1], s.X[2]);
     worst = std::fmax(worst, ehs::sgn(s.v) * PL - s.ps);
     for (double v : {s.X[0], s.X[1], s.X[2], s.e, s.de, s.u, s.v}) finite_state = finite_state && std::isfinite(v);
   });

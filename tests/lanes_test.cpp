@@ -251,3 +251,44 @@ TEST(Lanes, InstructionSetSelection) {
 }
 
 }  // namespace
+
+namespace {
+
+// The plant terms (Coulomb friction, first-order valve) run in the vector kernels too, from the
+// same body: lanes with friction, with a valve, with both and with neither (and diverging ones),
+// in one call, which runs them as one batch per combination.
+TEST(Lanes, PlantTermsAreBitIdenticalInEveryKernel) {
+  const IsaGuard guard;
+  std::vector<Case> p;
+  const double friction[] = {0.0, 40.0, 0.0, 25.0, 60.0, 0.0, 10.0, 40.0};
+  const double tau[] = {0.0, 0.0, 0.004, 0.002, 0.0, 0.01, 0.003, 0.0};
+  for (int l = 0; l < ehs::kMaxLanes; ++l) {
+    ehs::Config c = ehs::load_config(paper(l % 2 ? "sm_sat_equal.json" : "fl_heuristic.json"));
+    c.spec.plant.coulomb_friction_N = friction[l];
+    c.spec.plant.coulomb_friction_width_mps = 0.005 + 0.002 * l;
+    c.spec.plant.valve_time_constant_s = tau[l];
+    if (l == 7) c.spec.sim.x_limit = 0.01;  // diverges
+    if (l == 4) c.fuzzy.reset();
+    p.push_back(make_case("terms " + std::to_string(l), c, l % 3 != 0));
+    p.back().alone = ehs::simulate_metrics(p.back().spec, p.back().fuzzy());
+  }
+  EXPECT_TRUE(p[7].alone.diverged);
+  for (const std::string& isa : ehs::lane_isas()) {
+    ASSERT_TRUE(ehs::set_lane_isa(isa));
+    run_batch(p, {0, 1, 2, 3, 4, 5, 6, 7}, isa);  // four combinations in one call
+    run_batch(p, {1, 4, 7}, isa);                  // friction only
+    run_batch(p, {2, 5}, isa);                     // valve only
+  }
+}
+
+TEST(Lanes, TheGenericKernelIsAlwaysBuilt) {
+  const auto isas = ehs::lane_isas();
+  ASSERT_FALSE(isas.empty());
+  EXPECT_EQ(isas.front(), "generic");
+#if defined(__x86_64__)
+  EXPECT_GE(isas.size(), 2u);
+  EXPECT_EQ(isas[1], "sse2");
+#endif
+}
+
+}  // namespace

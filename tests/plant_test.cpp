@@ -78,7 +78,7 @@ TEST(InputGain, HandComputedAtKnownState) {
   const PlantCoefficients c = coefficients(p);
   // x = 0.1 m, x' = 0.01 m/s, x'' = 0.2 m/s^2:
   //   PL = (250*0.2 + 100*0.01 + 75*0.1)/3e-4 = 58.5/3e-4 = 195000 Pa.
-  const double PL = load_pressure(p, c, 0.1, 0.01, 0.2);
+  const double PL = load_pressure(c, 0.1, 0.01, 0.2);
   EXPECT_NEAR(PL, 195000.0, 1e-9 * 195000.0);
   // b = 2.52*sqrt((7e6 -/+ 195000)/850): 6805000 for v > 0, 7195000 for v < 0, 7e6 for v = 0.
   const double b_pos = 2.52 * std::sqrt(6805000.0 / 850.0);
@@ -94,14 +94,14 @@ TEST(InputGain, HandComputedAtKnownState) {
   const PlantState<double> X{0.1, 0.01, 0.2};
   const double lin = -c.a0 * 0.1 - c.a1 * 0.01 - c.a2 * 0.2;
   for (const double v : {2.0, -3.0}) {
-    const PlantState<double> dX = plant_rhs(p, c, X, v, 7e6);
+    const PlantState<double> dX = plant_rhs(c, X, v, 7e6);
     EXPECT_EQ(dX[0], 0.01);
     EXPECT_EQ(dX[1], 0.2);
     const double b = v > 0 ? b_pos : b_neg;
     EXPECT_NEAR(dX[2], lin + b * v, 1e-12 * std::fabs(lin + b * v)) << "v = " << v;
   }
   // v = 0: no flow at all, the third row is the linear part alone.
-  EXPECT_NEAR(plant_rhs(p, c, X, 0.0, 7e6)[2], lin, 1e-12 * std::fabs(lin));
+  EXPECT_NEAR(plant_rhs(c, X, 0.0, 7e6)[2], lin, 1e-12 * std::fabs(lin));
 }
 
 TEST(InputGain, ZeroNotNanWhenLoadPressureExceedsSupply) {
@@ -109,7 +109,7 @@ TEST(InputGain, ZeroNotNanWhenLoadPressureExceedsSupply) {
   const PlantCoefficients c = coefficients(p);
   // x'' = 1e4 m/s^2: PL = 250*1e4/3e-4 = 8.3e9 Pa >> Ps. A valve opened towards the loaded
   // chamber (sgn = +1) passes no flow: b = 0, never sqrt(negative) = NaN.
-  const double PL = load_pressure(p, c, 0.0, 0.0, 1e4);
+  const double PL = load_pressure(c, 0.0, 0.0, 1e4);
   ASSERT_GT(PL, 7e6);
   EXPECT_EQ(input_gain(c, 7e6, +1.0, PL), 0.0);
   EXPECT_GT(input_gain(c, 7e6, -1.0, PL), 0.0);  // the other direction still flows
@@ -118,7 +118,7 @@ TEST(InputGain, ZeroNotNanWhenLoadPressureExceedsSupply) {
   EXPECT_EQ(input_gain(c, 7e6, +1.0, 7e6), 0.0);
 
   const PlantState<double> X{0.0, 0.0, 1e4};
-  const PlantState<double> dX = plant_rhs(p, c, X, 1.0, 7e6);
+  const PlantState<double> dX = plant_rhs(c, X, 1.0, 7e6);
   EXPECT_TRUE(std::isfinite(dX[2]));
   EXPECT_NEAR(dX[2], -c.a2 * 1e4, 1e-12 * c.a2 * 1e4);
 
@@ -273,7 +273,7 @@ PlantState<double> integrate(const PlantParams& p, PlantState<double> X, double 
   auto ps = [&](double t) { return p.Ps * (1.0 + supply_eps(p.supply, t)); };
   for (int i = 0; i < n; ++i) {
     const double t = i * dt;
-    rk4_step(p, c, X, v, dt, ps(t), ps(t + 0.5 * dt), ps(t + dt));
+    rk4_step(c, X, v, dt, ps(t), ps(t + 0.5 * dt), ps(t + dt));
   }
   return X;
 }

@@ -146,15 +146,15 @@ struct Model {
         if (!valve) {
           if (hold == InputHold::zero_order) {
             const T v = dead_zone(T(ua), p.dead_zone);
-            rk4_step(p, c, X, v, hs, ps0, psh, ps1);
+            rk4_step(c, X, v, hs, ps0, psh, ps1);
           } else {
             const double uh = ua + fh * (ub - ua);
-            rk4_step(p, c, X, dead_zone(T(u0), p.dead_zone), dead_zone(T(uh), p.dead_zone),
+            rk4_step(c, X, dead_zone(T(u0), p.dead_zone), dead_zone(T(uh), p.dead_zone),
                      dead_zone(T(u1), p.dead_zone), hs, ps0, psh, ps1);
           }
         } else if (hold == InputHold::zero_order) {
           const ValveStages<T> vs = valve_stages(p.dead_zone, spool, T(ua), eh, e1);
-          rk4_step(p, c, X, vs.v0, vs.vh, vs.v1, hs, ps0, psh, ps1);
+          rk4_step(c, X, vs.v0, vs.vh, vs.v1, hs, ps0, psh, ps1);
         } else {
           // Exact spool for a ramp input of slope r: s = u - tau*r + (s0 - u0 + tau*r) e^(-t/tau).
           const double rate = (u1 - u0) / hs;
@@ -162,7 +162,7 @@ struct Model {
           const T c0 = spool - u0 + tr;
           const T sh = u0 + 0.5 * hs * rate - tr + c0 * eh;
           const T s1 = u1 - tr + c0 * e1;
-          rk4_step(p, c, X, dead_zone(spool, p.dead_zone), dead_zone(sh, p.dead_zone), dead_zone(s1, p.dead_zone), hs,
+          rk4_step(c, X, dead_zone(spool, p.dead_zone), dead_zone(sh, p.dead_zone), dead_zone(s1, p.dead_zone), hs,
                    ps0, psh, ps1);
           spool = s1;
         }
@@ -188,7 +188,7 @@ struct SegmentCost {
     m->run(s[0], p, blocks[1], [&](std::size_t i, const PlantState<T>& X, const BasicPlantCoefficients<T>& c) {
       res[k++] = (X[0] - r.x[i]) / m->sigma[kX];
       if (!r.v.empty()) res[k++] = (X[1] - r.v[i]) / m->sigma[kV];
-      if (!r.PL.empty()) res[k++] = (plant_load_pressure(p, c, X) - r.PL[i]) / m->sigma[kPL];
+      if (!r.PL.empty()) res[k++] = (plant_load_pressure(c, X) - r.PL[i]) / m->sigma[kPL];
       finite = finite && std::isfinite(value_of(X[0])) && std::isfinite(value_of(X[2]));
     });
     return finite;
@@ -316,7 +316,7 @@ void evaluate(const Model& m, const std::vector<double>& theta, const std::vecto
       sumsq[kX] += ex * ex, ++count[kX];
       if (!r.v.empty()) sumsq[kV] += (X[1] - r.v[i]) * (X[1] - r.v[i]), ++count[kV];
       if (!r.PL.empty()) {
-        const double e = plant_load_pressure(p, c, X) - r.PL[i];
+        const double e = plant_load_pressure(c, X) - r.PL[i];
         sumsq[kPL] += e * e, ++count[kPL];
       }
       if (model_x) (*model_x)[k].push_back(X[0]);

@@ -6,18 +6,18 @@ namespace ehs {
 
 Metrics MetricsAccumulator::finish() const {
   Metrics m;
-  m.samples = n_;
-  if (n_ == 0) return m;
-  const double n = static_cast<double>(n_);
-  m.mse = se2_ / n;
+  m.samples = s_.n;
+  if (s_.n == 0) return m;
+  const double n = static_cast<double>(s_.n);
+  m.mse = s_.se2 / n;
   m.rmse = std::sqrt(m.mse);
-  const double mean = sx_ / n;
-  m.std_x = std::sqrt(std::fmax(0.0, sx2_ / n - mean * mean));
-  m.max_abs_e = max_e_;
-  m.iae = sae_ * tc_;
-  m.effort = su2_ / n;
-  m.chattering = (t_last_ > t_first_) ? chat_ / (t_last_ - t_first_) : 0.0;
-  m.max_abs_u = max_u_;
+  const double mean = s_.sx / n;
+  m.std_x = std::sqrt(std::fmax(0.0, s_.sx2 / n - mean * mean));
+  m.max_abs_e = s_.max_e;
+  m.iae = s_.sae * tc_;
+  m.effort = s_.su2 / n;
+  m.chattering = (s_.t_last > s_.t_first) ? s_.chat / (s_.t_last - s_.t_first) : 0.0;
+  m.max_abs_u = s_.max_u;
   return m;
 }
 

@@ -41,37 +41,75 @@ struct NominalModel {
   explicit NominalModel(const PlantParams& p = {}) : params(p), coef(coefficients(p)) {}
 };
 
-/// Command u (volts, before saturation) for state X, desired [x_d..x_d'''] and compensation d.
+/// What control_law() reads: the controller's constants and its nominal model, resolved once
+/// (FL gains, 2*lambda, lambda^2, the b_hat floor 1e-9*Ps_hat). Masks select the controller
+/// and the switching function per lane (bool for one controller).
+template <class S>
+struct BasicControlCoefficients {
+  mask_t<S> sm{};       ///< sliding mode (else feedback linearization)
+  mask_t<S> sw_sign{};  ///< SM switching sgn(s) (else sat(s/phi))
+  S k0{0.0}, k1{0.0}, k2{0.0};                ///< FL gains
+  S lam2{0.0}, lamsq{0.0}, K{0.0}, phi{1.0};  ///< SM: 2*lambda, lambda^2, K, phi
+  BasicPlantCoefficients<S> model;            ///< nominal a_hat, load pressure and b_gain
+  S Ps{0.0}, floor{0.0};                      ///< Ps_hat and 1e-9*Ps_hat
+
+  template <class F, class... C>
+  static void zip_fields(F&& f, C&... c) {
+    f(c.sm...), f(c.sw_sign...), f(c.k0...), f(c.k1...), f(c.k2...), f(c.lam2...), f(c.lamsq...), f(c.K...);
+    f(c.phi...), f(c.Ps...), f(c.floor...);
+    BasicPlantCoefficients<S>::zip_fields(f, c.model...);
+  }
+};
+using ControlCoefficients = BasicControlCoefficients<double>;
+
+inline ControlCoefficients control_coefficients(const ControllerParams& cp, const NominalModel& m) {
+  ControlCoefficients c;
+  c.sm = cp.type == ControllerType::sm;
+  c.sw_sign = cp.switching == Switching::sign;
+  const auto k = cp.fl_gains();
+  c.k0 = k[0], c.k1 = k[1], c.k2 = k[2];
+  c.lam2 = 2.0 * cp.lambda;
+  c.lamsq = cp.lambda * cp.lambda;
+  c.K = cp.K;
+  c.phi = cp.phi;
+  c.model = m.coef;
+  c.Ps = m.params.Ps;
+  c.floor = 1e-9 * m.params.Ps;
+  return c;
+}
+
+/// Command u (volts, before saturation) for state X, desired x_d and its derivatives, and
+/// compensation d: the controller's part of the closed-loop body (core/lane_vector.hpp). Both
+/// controllers' brackets are formed and one is selected, so a lane batch may mix them.
+template <class T, class S, class R>
+EHS_INLINE T control_law(const BasicControlCoefficients<S>& c, const std::array<T, 3>& X, const std::array<R, 4>& xd,
+                         const T& d) {
+  using std::sqrt;
+  const T e = X[0] - xd[0], de = X[1] - xd[1], dde = X[2] - xd[2];
+  const BasicPlantCoefficients<S>& m = c.model;
+  const T aX = m.a0 * X[0] + m.a1 * X[1] + m.a2 * X[2];
+  const T PL = load_pressure(m, X[0], X[1], X[2]);
+  // feedback linearization
+  const T bracket_fl = aX + xd[3] - c.k2 * dde - c.k1 * de - c.k0 * e;
+  // sliding mode
+  const T s = dde + c.lam2 * de + c.lamsq * e;
+  const T r = s / c.phi;
+  const T sw_sat = select(r > 1.0, T(1.0), select(r < -1.0, T(-1.0), r));
+  const T sw = select(c.sw_sign, T(sign_of(s)), sw_sat);
+  const T bracket_sm = aX + xd[3] - c.lam2 * dde - c.lamsq * de - c.K * sw - d;
+  const T bracket = select(c.sm, bracket_sm, bracket_fl);
+  // b_hat(bracket): the sign is the bracket's; Ps_hat - sgn*PL floored at 1e-9*Ps_hat
+  T dp = c.Ps - sign_of(bracket) * PL;
+  dp = select(dp < c.floor, T(c.floor), dp);
+  const T q = bracket / (m.b_gain * sqrt(dp));
+  return select(c.sm, q, T(q - d));
+}
+
+/// control_law() from the controller's parameters (resolves the coefficients on every call).
 template <class T>
 T control_law(const ControllerParams& cp, const NominalModel& m, const std::array<T, 3>& X,
               const std::array<double, 4>& xd, const T& d) {
-  const T e = X[0] - xd[0], de = X[1] - xd[1], dde = X[2] - xd[2];
-  const T aX = m.coef.a0 * X[0] + m.coef.a1 * X[1] + m.coef.a2 * X[2];
-  const T PL = load_pressure(m.params, m.coef, X[0], X[1], X[2]);
-  const double floor = 1e-9 * m.params.Ps;
-  auto b_hat = [&](const T& bracket) {
-    using std::sqrt;
-    const double s = sgn(bracket);
-    T dp = m.params.Ps - s * PL;
-    if (value_of(dp) < floor) dp = T(floor);
-    return m.coef.b_gain * sqrt(dp);
-  };
-  if (cp.type == ControllerType::fl) {
-    const auto k = cp.fl_gains();
-    const T bracket = aX + xd[3] - k[2] * dde - k[1] * de - k[0] * e;
-    return bracket / b_hat(bracket) - d;
-  }
-  const double lam = cp.lambda;
-  const T s = dde + (2.0 * lam) * de + (lam * lam) * e;
-  T sw;
-  if (cp.switching == Switching::sign) {
-    sw = T(sgn(s));
-  } else {
-    const T r = s / cp.phi;
-    sw = (value_of(r) > 1.0) ? T(1.0) : ((value_of(r) < -1.0) ? T(-1.0) : r);
-  }
-  const T bracket = aX + xd[3] - (2.0 * lam) * dde - (lam * lam) * de - cp.K * sw - d;
-  return bracket / b_hat(bracket);
+  return control_law(control_coefficients(cp, m), X, xd, d);
 }
 
 }  // namespace ehs

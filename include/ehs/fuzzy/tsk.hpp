@@ -16,8 +16,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <vector>
 
+#include "ehs/core/lane_vector.hpp"
 #include "ehs/core/scalar.hpp"
 
 namespace ehs {
@@ -70,6 +72,58 @@ T membership(std::span<const T> c, int j, const T& x) {
   return T(0.0);
 }
 
+/// The active sets of one input in the form the rule combination reads: index `lo`, whether
+/// lo + 1 is active too (`two`), the two memberships. The scalar compensator gets it from
+/// activate() (binary search); the lane kernel from a scan of all centres (src/sim/lane_kernel.inc).
+template <class T>
+struct ActiveSets {
+  index_t<T> lo{};
+  mask_t<T> two{};
+  T mu_lo{1.0}, mu_hi{0.0};
+};
+
+template <class T>
+ActiveSets<T> active_sets(const Activation<T>& a) {
+  return {a.lo, a.count == 2, a.mu_lo, a.mu_hi};
+}
+
+/// Lazily evaluated select: for one controller only the side taken is computed (`m ? a() :
+/// b()`), for lanes both, then selected per lane.
+template <class M, class A, class B>
+EHS_INLINE auto choose(const M& m, A&& a, B&& b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m ? a() : b();
+  } else {
+    return select(m, a(), b());
+  }
+}
+
+/// d(e, e') from the active sets of both inputs: the (at most) four rules (lo_e + i, lo_d + j),
+/// i, j in {0, 1}, in that order (i outer), each term added where the rule fires. `paired`
+/// fires only (i, j) with equal indices; `product` picks the t-norm. `D(i, j, fire)` is rule
+/// (lo_e + i, lo_d + j)'s output where `fire` (any finite value elsewhere).
+template <class T, class Out>
+EHS_INLINE T tsk_combine(const ActiveSets<T>& ae, const ActiveSets<T>& ad, const mask_t<T>& paired,
+                         const mask_t<T>& product, Out&& D) {
+  using I = index_t<T>;
+  const mask_t<T> grid = lnot(paired);
+  const mask_t<T> f00 = grid | (ae.lo == ad.lo);
+  const mask_t<T> f01 = ad.two & (grid | (ae.lo == ad.lo + I(1)));
+  const mask_t<T> f10 = ae.two & (grid | (ae.lo + I(1) == ad.lo));
+  const mask_t<T> f11 = ae.two & ad.two & (grid | (ae.lo == ad.lo));
+  T num(0.0), den(0.0);
+  auto add = [&](const mask_t<T>& fire, const T& me, const T& md, int i, int j) {
+    const T w = select(product, T(me * md), select(me <= md, me, md));
+    num = choose(fire, [&] { return T(num + w * D(i, j, fire)); }, [&] { return num; });
+    den = choose(fire, [&] { return T(den + w); }, [&] { return den; });
+  };
+  add(f00, ae.mu_lo, ad.mu_lo, 0, 0);
+  add(f01, ae.mu_lo, ad.mu_hi, 0, 1);
+  add(f10, ae.mu_hi, ad.mu_lo, 1, 0);
+  add(f11, ae.mu_hi, ad.mu_hi, 1, 1);
+  return select(den > 0.0, T(num / den), T(0.0));
+}
+
 /// A compensator instance. Holds its own copies of centres and outputs (sized at set-up;
 /// evaluation allocates nothing). `outputs` has N entries for `paired`, N_e*N_de (row-major,
 /// row i over the MFs of e) for `grid`.
@@ -83,25 +137,13 @@ class TskCompensator {
         out_(std::move(outputs)) {}
 
   T operator()(const T& e, const T& de) const {
-    const Activation<T> ae = activate<T>(ce_, e);
-    const Activation<T> ad = activate<T>(cde_, de);
-    T num(0.0), den(0.0);
+    const ActiveSets<T> ae = active_sets(activate<T>(ce_, e));
+    const ActiveSets<T> ad = active_sets(activate<T>(cde_, de));
+    const bool paired = rules_ == RuleBase::paired;
     const int nde = static_cast<int>(cde_.size());
-    for (int i = 0; i < ae.count; ++i) {
-      const int ie = ae.lo + i;
-      const T& me = (i == 0) ? ae.mu_lo : ae.mu_hi;
-      for (int j = 0; j < ad.count; ++j) {
-        const int jd = ad.lo + j;
-        if (rules_ == RuleBase::paired && ie != jd) continue;
-        const T& md = (j == 0) ? ad.mu_lo : ad.mu_hi;
-        const T w = (tnorm_ == TNorm::product) ? T(me * md) : (value_of(me) <= value_of(md) ? me : md);
-        const T& D = (rules_ == RuleBase::paired) ? out_[ie] : out_[ie * nde + jd];
-        num += w * D;
-        den += w;
-      }
-    }
-    if (!(value_of(den) > 0.0)) return T(0.0);
-    return num / den;
+    return tsk_combine(ae, ad, paired, tnorm_ == TNorm::product, [&](int i, int j, bool) -> const T& {
+      return paired ? out_[ae.lo + i] : out_[(ae.lo + i) * nde + ad.lo + j];
+    });
   }
 
   RuleBase rules() const { return rules_; }

@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdint>
 
+#include "ehs/core/lane_vector.hpp"
 #include "ehs/core/scalar.hpp"
 
 namespace ehs {
@@ -89,17 +90,27 @@ BasicPlantParams<S> plant_as(const PlantParams& p) {
   return q;
 }
 
-/// Coefficients derived once from the parameters.
+/// Coefficients derived once from the parameters: everything the plant's right-hand side
+/// reads (the closed-loop body holds these, not the parameters). `zip_fields` visits the S
+/// fields of one or several coefficient sets in one fixed order (the lane loader transposes
+/// scalar sets into Lanes with it); the two flags are batch-wide (src/sim/lanes.cpp).
 template <class S>
 struct BasicPlantCoefficients {
   S a0{0.0}, a1{0.0}, a2{0.0};
   S b_gain{0.0};  ///< 4*beta*Ap/(Vt*Mt) * Cd*w*kv / sqrt(rho): b = b_gain*sqrt(max(0, Ps - sgn*PL))
   S inv_Ap{0.0};
+  S Mt{0.0}, Bt{0.0}, Ks{0.0};  ///< of the load pressure
   bool friction = false;  ///< the Coulomb term is on (then Fc, f0, f1 and inv_wf are used)
   S Fc{0.0};               ///< Coulomb force, N
   S f0{0.0};               ///< 4*beta*Ctp/(Vt*Mt)
   S f1{0.0};               ///< Fc/(wf*Mt)
-  double inv_wf = 0;      ///< 1/wf
+  S inv_wf{0.0};           ///< 1/wf
+
+  template <class F, class... C>
+  static void zip_fields(F&& f, C&... c) {
+    f(c.a0...), f(c.a1...), f(c.a2...), f(c.b_gain...), f(c.inv_Ap...), f(c.Mt...), f(c.Bt...), f(c.Ks...);
+    f(c.Fc...), f(c.f0...), f(c.f1...), f(c.inv_wf...);
+  }
 };
 using PlantCoefficients = BasicPlantCoefficients<double>;
 
@@ -121,30 +132,32 @@ BasicPlantCoefficients<S> coefficients(const BasicPlantParams<S>& p, bool force_
   c.a2 = p.Bt / p.Mt + 4.0 * p.beta * p.Ctp / p.Vt;
   c.b_gain = 4.0 * p.beta * p.Ap / vm * p.Cd * p.w * p.kv / sqrt(p.rho);
   c.inv_Ap = 1.0 / p.Ap;
+  c.Mt = p.Mt, c.Bt = p.Bt, c.Ks = p.Ks;
   c.friction = force_friction || value_of(p.coulomb_friction_N) != 0.0;
   if (c.friction) {
     c.Fc = p.coulomb_friction_N;
     c.f0 = 4.0 * p.beta * p.Ctp / vm;
-    c.inv_wf = 1.0 / p.coulomb_friction_width_mps;
+    c.inv_wf = S(1.0 / p.coulomb_friction_width_mps);
     c.f1 = p.coulomb_friction_N * c.inv_wf / p.Mt;
   }
   return c;
 }
 
+// --- The plant's part of the closed-loop body (core/lane_vector.hpp: T is double, ceres::Jet
+// or Lanes; S, the coefficients' scalar, is double, Jet or the same Lanes). Every branch is a
+// select; on a Jet it compares the value part, and the derivative follows the side selected.
+
 /// sat(u): clamp to [-u_max, u_max].
-template <class T>
-T saturate(const T& u, double u_max) {
-  if (value_of(u) > u_max) return T(u_max);
-  if (value_of(u) < -u_max) return T(-u_max);
-  return u;
+template <class T, class U>
+EHS_INLINE T saturate(const T& u, const U& u_max) {
+  return select(u > u_max, T(u_max), select(u < -u_max, T(-u_max), u));
 }
 
 /// DZ(u): m_r*(u - delta_r) above delta_r, m_l*(u - delta_l) below delta_l, 0 between.
 template <class T, class S>
-T dead_zone(const T& u, const BasicDeadZone<S>& dz) {
-  if (value_of(u) >= value_of(dz.delta_r)) return dz.m_r * (u - dz.delta_r);
-  if (value_of(u) <= value_of(dz.delta_l)) return dz.m_l * (u - dz.delta_l);
-  return T(0.0);
+EHS_INLINE T dead_zone(const T& u, const BasicDeadZone<S>& dz) {
+  return select(u >= dz.delta_r, T(dz.m_r * (u - dz.delta_r)),
+                select(u <= dz.delta_l, T(dz.m_l * (u - dz.delta_l)), T(0.0)));
 }
 
 /// The SplitMix64 mixer named by docs/MODEL.md (random supply profile).
@@ -175,19 +188,20 @@ inline double supply_eps(const SupplyFluctuation& f, double t) {
 
 /// Load pressure PL = (Mt*x'' + Bt*x' + Ks*x)/Ap, Pa.
 template <class T, class S>
-T load_pressure(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, const T& x, const T& xd, const T& xdd) {
-  return (p.Mt * xdd + p.Bt * xd + p.Ks * x) * c.inv_Ap;
+EHS_INLINE T load_pressure(const BasicPlantCoefficients<S>& c, const T& x, const T& xd, const T& xdd) {
+  return (c.Mt * xdd + c.Bt * xd + c.Ks * x) * c.inv_Ap;
 }
 
 /// Orifice input gain b at supply pressure `ps` for a valve command of sign `s`:
-/// b_gain*sqrt(max(0, ps - s*PL)). Never takes the root of a negative number; at an exactly
-/// closed orifice it returns a constant 0 (no infinite derivative).
-template <class T, class S>
-T input_gain(const BasicPlantCoefficients<S>& c, double ps, double s, const T& PL) {
+/// b_gain*sqrt(max(0, ps - s*PL)). Never takes the root of a negative number (nor of a NaN);
+/// at a closed orifice it is a constant 0 (no infinite derivative).
+template <class T, class S, class P, class G>
+EHS_INLINE T input_gain(const BasicPlantCoefficients<S>& c, const P& ps, const G& s, const T& PL) {
   using std::sqrt;
   const T dp = ps - s * PL;
-  if (!(value_of(dp) > 0.0)) return T(0.0);
-  return c.b_gain * sqrt(dp);
+  const auto open = dp > 0.0;
+  const T root = sqrt(select(open, dp, T(0.0)));
+  return select(open, T(c.b_gain * root), T(0.0));
 }
 
 /// Plant state X = [x, x', x''].
@@ -196,57 +210,69 @@ using PlantState = std::array<T, 3>;
 
 /// The plant's load pressure with its Coulomb term, PL = (Mt*x'' + Bt*x' + Ks*x + Ff)/Ap, Pa.
 template <class T, class S>
-T plant_load_pressure(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, const PlantState<T>& X) {
+EHS_INLINE T plant_load_pressure(const BasicPlantCoefficients<S>& c, const PlantState<T>& X) {
   using std::tanh;
-  if (!c.friction) return load_pressure(p, c, X[0], X[1], X[2]);
-  return load_pressure(p, c, X[0], X[1], X[2]) + c.Fc * tanh(X[1] * c.inv_wf) * c.inv_Ap;
+  if (!c.friction) return load_pressure(c, X[0], X[1], X[2]);
+  return load_pressure(c, X[0], X[1], X[2]) + c.Fc * tanh(X[1] * c.inv_wf) * c.inv_Ap;
 }
 
-/// dX/dt of the true plant for an effective valve command v (constant over the stage).
-template <class T, class S>
-inline PlantState<T> plant_rhs(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, const PlantState<T>& X,
-                               const T& v, double ps) {
+/// dX/dt of the true plant for an effective valve command v of sign s (constant over the stage).
+template <class T, class S, class P, class G>
+EHS_INLINE PlantState<T> plant_rhs(const BasicPlantCoefficients<S>& c, const PlantState<T>& X, const T& v, const G& s,
+                                   const P& ps) {
   if (!c.friction) {
-    const T PL = load_pressure(p, c, X[0], X[1], X[2]);
-    const T b = input_gain(c, ps, sgn(v), PL);
+    const T PL = load_pressure(c, X[0], X[1], X[2]);
+    const T b = input_gain(c, ps, s, PL);
     return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v};
   }
   using std::tanh;
   const T th = tanh(X[1] * c.inv_wf);
   const T Ff = c.Fc * th;
-  const T PL = load_pressure(p, c, X[0], X[1], X[2]) + Ff * c.inv_Ap;  // = plant_load_pressure()
-  const T b = input_gain(c, ps, sgn(v), PL);
+  const T PL = load_pressure(c, X[0], X[1], X[2]) + Ff * c.inv_Ap;  // = plant_load_pressure()
+  const T b = input_gain(c, ps, s, PL);
   return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v - c.f0 * Ff - c.f1 * (1.0 - th * th) * X[2]};
+}
+template <class T, class S, class P>
+EHS_INLINE PlantState<T> plant_rhs(const BasicPlantCoefficients<S>& c, const PlantState<T>& X, const T& v, const P& ps) {
+  return plant_rhs(c, X, v, sign_of(v), ps);
 }
 
 /// One classic RK4 step of length dt from time t, the effective valve command being v0, vh and
-/// v1 at t, t + dt/2 and t + dt (all equal for an ideal valve). (inline + unrolled: at -O2 GCC
-/// otherwise keeps the 3-element loops rolled and spills every stage through the stack, ~0.7x
-/// the speed; docs/performance.md.) `ps0`, `psh`, `ps1` are the supply pressure at the same
-/// times (evaluated by the caller, once per distinct stage time).
-template <class T, class S>
-inline void rk4_step(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v0,
-                     const T& vh, const T& v1, double dt, double ps0, double psh, double ps1) {
-  const PlantState<T> k1 = plant_rhs(p, c, X, v0, ps0);
+/// v1 at t, t + dt/2 and t + dt (all equal for an ideal valve) with signs s0, sh, s1. (Forced
+/// inline + unrolled: at -O2 GCC otherwise keeps the 3-element loops rolled and spills every
+/// stage through the stack, ~0.7x the speed; docs/performance.md.) `ps0`, `psh`, `ps1` are the
+/// supply pressure at the same times (evaluated by the caller, once per distinct stage time).
+template <class T, class S, class P, class G>
+EHS_INLINE void rk4_step(const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v0, const G& s0, const T& vh,
+                         const G& sh, const T& v1, const G& s1, double dt, const P& ps0, const P& psh, const P& ps1) {
+  const PlantState<T> k1 = plant_rhs(c, X, v0, s0, ps0);
   PlantState<T> Y;
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) Y[i] = X[i] + (0.5 * dt) * k1[i];
-  const PlantState<T> k2 = plant_rhs(p, c, Y, vh, psh);
+  const PlantState<T> k2 = plant_rhs(c, Y, vh, sh, psh);
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) Y[i] = X[i] + (0.5 * dt) * k2[i];
-  const PlantState<T> k3 = plant_rhs(p, c, Y, vh, psh);
+  const PlantState<T> k3 = plant_rhs(c, Y, vh, sh, psh);
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) Y[i] = X[i] + dt * k3[i];
-  const PlantState<T> k4 = plant_rhs(p, c, Y, v1, ps1);
+  const PlantState<T> k4 = plant_rhs(c, Y, v1, s1, ps1);
 #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) X[i] = X[i] + (dt / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
 }
 
+/// rk4_step() with the three stage commands (their signs taken here).
+template <class T, class S, class P>
+EHS_INLINE void rk4_step(const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v0, const T& vh, const T& v1,
+                         double dt, const P& ps0, const P& psh, const P& ps1) {
+  rk4_step(c, X, v0, sign_of(v0), vh, sign_of(vh), v1, sign_of(v1), dt, ps0, psh, ps1);
+}
+
 /// rk4_step() with an ideal valve: v constant over the step.
-template <class T, class S>
-inline void rk4_step(const BasicPlantParams<S>& p, const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v,
-                     double dt, double ps0, double psh, double ps1) {
-  rk4_step(p, c, X, v, v, v, dt, ps0, psh, ps1);
+template <class T, class S, class P>
+EHS_INLINE void rk4_step(const BasicPlantCoefficients<S>& c, PlantState<T>& X, const T& v, double dt, const P& ps0,
+                         const P& psh, const P& ps1) {
+  const auto s = sign_of(v);
+  rk4_step(c, X, v, s, v, s, v, s, dt, ps0, psh, ps1);
 }
 
 /// The effective valve commands at the three RK4 stage times of one plant step with a
@@ -257,7 +283,7 @@ struct ValveStages {
   T v0, vh, v1;
 };
 template <class T, class S>
-inline ValveStages<T> valve_stages(const BasicDeadZone<S>& dz, T& spool, const T& usat, const S& eh, const S& e1) {
+EHS_INLINE ValveStages<T> valve_stages(const BasicDeadZone<S>& dz, T& spool, const T& usat, const S& eh, const S& e1) {
   const T sh = usat + (spool - usat) * eh;
   const T s1 = usat + (spool - usat) * e1;
   ValveStages<T> r{dead_zone(spool, dz), dead_zone(sh, dz), dead_zone(s1, dz)};

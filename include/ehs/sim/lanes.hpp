@@ -24,13 +24,13 @@ bool lane_compatible(const SimSpec& a, const SimSpec& b);
 /// Runs n <= kMaxLanes simulations together: lane i simulates specs[i] with compensator
 /// fuzzy[i] (may be null) and writes out[i]. The specs must be lane_compatible. The lanes run
 /// in lockstep (a batch costs about the same for 2 lanes as for 8), so n = 1 runs the scalar
-/// simulate_metrics() instead, and so does a batch with a plant that has Coulomb friction or valve
-/// dynamics (the vector kernel holds the study's plant only; the results are the same). Allocates nothing.
+/// simulate_metrics() instead. Lanes whose plants differ in their optional terms (Coulomb
+/// friction, first-order valve) run as separate batches, one per combination. Allocates nothing.
 void simulate_lanes(const SimSpec* const* specs, const TskCompensator<double>* const* fuzzy, Metrics* out, int n);
 
-/// The vector instruction sets simulate_lanes() can use in this build on this CPU, baseline
-/// first (on x86-64: "sse2", then "avx2" and "avx512" where the CPU has them). By default it
-/// uses the last one.
+/// The vector kernels simulate_lanes() can use in this build on this CPU: "generic" (the
+/// compiler's portable vectors) first, then the target's (on x86-64: "sse2", then "avx2" and
+/// "avx512" where the CPU has them). By default it uses the last one.
 std::vector<std::string> lane_isas();
 /// The instruction set simulate_lanes() uses now.
 std::string lane_isa();

@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <nlohmann/json_fwd.hpp>
 
+#include "ehs/core/lane_vector.hpp"
+
 namespace ehs {
 
 struct Metrics {
@@ -18,41 +20,55 @@ struct Metrics {
   double diverged_at_s = 0;  ///< time of the sample that diverged (0 when not diverged)
 };
 
-/// Running sums; `add` is called once per sample inside the metric window.
+/// Running sums over the samples in the window: the metrics' part of the closed-loop body
+/// (core/lane_vector.hpp). `add` adds one sample where `keep` (a lane batch masks out the lanes
+/// that diverged or are parked); the sample count and window times are common to all lanes.
+template <class S>
+struct BasicMetricSums {
+  std::size_t n = 0;
+  double t_first = 0, t_last = 0;
+  S prev_usat{0.0}, se2{0.0}, sx{0.0}, sx2{0.0}, sae{0.0}, su2{0.0}, chat{0.0}, max_e{0.0}, max_u{0.0};
+
+  template <class M>
+  EHS_INLINE void add(const M& keep, double t, const S& x, const S& e, const S& u, const S& u_sat) {
+    using std::fabs;
+    if (n == 0)
+      t_first = t;
+    else
+      chat = select(keep, S(chat + fabs(u_sat - prev_usat)), chat);
+    prev_usat = select(keep, u_sat, prev_usat);
+    t_last = t;
+    se2 = select(keep, S(se2 + e * e), se2);
+    sx = select(keep, S(sx + x), sx);
+    sx2 = select(keep, S(sx2 + x * x), sx2);
+    sae = select(keep, S(sae + fabs(e)), sae);
+    su2 = select(keep, S(su2 + u_sat * u_sat), su2);
+    // fmax(m, |y|) for m >= +0 that is never NaN: |y| where |y| > m, else m (also for NaN |y|).
+    const S ae = fabs(e), au = fabs(u);
+    max_e = select(keep & (ae > max_e), ae, max_e);
+    max_u = select(keep & (au > max_u), au, max_u);
+    ++n;
+  }
+
+  template <class F, class... C>
+  static void zip_fields(F&& f, C&... c) {
+    f(c.prev_usat...), f(c.se2...), f(c.sx...), f(c.sx2...), f(c.sae...), f(c.su2...), f(c.chat...);
+    f(c.max_e...), f(c.max_u...);
+  }
+};
+
+/// The sums of one simulation and the metrics they give.
 class MetricsAccumulator {
  public:
+  using Sums = BasicMetricSums<double>;
   explicit MetricsAccumulator(double tc) : tc_(tc) {}
-  void add(double t, double x, double e, double u, double u_sat) {
-    if (n_ == 0) t_first_ = t; else chat_ += std::fabs(u_sat - prev_usat_);
-    prev_usat_ = u_sat;
-    t_last_ = t;
-    se2_ += e * e;
-    sx_ += x;
-    sx2_ += x * x;
-    sae_ += std::fabs(e);
-    su2_ += u_sat * u_sat;
-    max_e_ = std::fmax(max_e_, std::fabs(e));
-    max_u_ = std::fmax(max_u_, std::fabs(u));
-    ++n_;
-  }
+  MetricsAccumulator(double tc, const Sums& s) : tc_(tc), s_(s) {}
+  void add(double t, double x, double e, double u, double u_sat) { s_.add(true, t, x, e, u, u_sat); }
   Metrics finish() const;
-
-  /// The running sums, for code that keeps them elsewhere (simulate_lanes keeps them per lane
-  /// in vector registers) and finishes through an accumulator rebuilt from them.
-  struct Sums {
-    std::size_t n = 0;
-    double t_first = 0, t_last = 0, prev_usat = 0;
-    double se2 = 0, sx = 0, sx2 = 0, sae = 0, su2 = 0, chat = 0, max_e = 0, max_u = 0;
-  };
-  MetricsAccumulator(double tc, const Sums& s)
-      : tc_(tc), n_(s.n), t_first_(s.t_first), t_last_(s.t_last), prev_usat_(s.prev_usat), se2_(s.se2), sx_(s.sx),
-        sx2_(s.sx2), sae_(s.sae), su2_(s.su2), chat_(s.chat), max_e_(s.max_e), max_u_(s.max_u) {}
 
  private:
   double tc_;
-  std::size_t n_ = 0;
-  double t_first_ = 0, t_last_ = 0, prev_usat_ = 0;
-  double se2_ = 0, sx_ = 0, sx2_ = 0, sae_ = 0, su2_ = 0, chat_ = 0, max_e_ = 0, max_u_ = 0;
+  Sums s_;
 };
 
 nlohmann::json to_json(const Metrics& m);

@@ -19,6 +19,7 @@
 #include "ehs/control/controller.hpp"
 #include "ehs/fuzzy/tsk.hpp"
 #include "ehs/plant/plant.hpp"
+#include "ehs/sim/closed_loop.hpp"
 #include "ehs/sim/metrics.hpp"
 #include "ehs/sim/trajectory.hpp"
 
@@ -91,28 +92,49 @@ std::shared_ptr<const SimTables> make_tables(const SimSpec& spec);
 /// fluctuation, trajectory and timing), so one table can serve both (e.g. a sweep over kv).
 bool same_tables(const SimSpec& a, const SimSpec& b);
 
+/// True at a sample inside the metric window, t_start <= t_k (to 1e-12 s).
+inline bool in_window(const SimulationParams& sim, double t) { return t >= sim.t_start - 1e-12; }
+
+/// The tables of `spec` if they fit it: tables made for another horizon or step are ignored
+/// rather than read past their end.
+inline const SimTables* fitting_tables(const SimSpec& spec) {
+  const SimTables* tab = spec.tables.get();
+  const std::size_t K = spec.last_sample();
+  if (tab && (tab->xd.size() != K + 1 || tab->ps.size() != 2 * K * static_cast<std::size_t>(spec.steps_per_sample()) + 1))
+    return nullptr;
+  return tab;
+}
+
+/// The coefficients the closed-loop body reads (sim/closed_loop.hpp) for `spec`.
+inline LoopCoefficients<double> loop_coefficients(const SimSpec& spec) {
+  LoopCoefficients<double> c;
+  c.plant = coefficients(spec.plant);
+  c.control = control_coefficients(spec.controller, spec.model);
+  c.u_max = spec.plant.u_max;
+  c.dead_zone = spec.plant.dead_zone;
+  c.x_limit = spec.sim.x_limit;
+  c.u_limit = spec.sim.u_limit;
+  // First-order valve (plant.hpp): e^(-dt/(2 tau)), e^(-dt/tau).
+  const double tau = spec.plant.valve_time_constant_s, dt = spec.sim.dt;
+  c.valve = tau > 0.0;
+  c.eh = c.valve ? std::exp(-0.5 * dt / tau) : 0.0;
+  c.e1 = c.valve ? std::exp(-dt / tau) : 0.0;
+  return c;
+}
+
 /// Runs the closed loop and returns its metrics. `fuzzy` may be null (no compensation).
 template <class T, class Observer = NoObserver>
 Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&& observe = {}) {
-  using std::isfinite;
-  const PlantCoefficients pc = coefficients(spec.plant);
+  const LoopCoefficients<double> c = loop_coefficients(spec);
   const double tc = spec.controller_period();
   const double dt = spec.sim.dt;
   const int m = spec.steps_per_sample();
   const std::size_t K = spec.last_sample();
-  const SimTables* tab = spec.tables.get();
-  // Tables made for another horizon or step are ignored rather than read past their end.
-  if (tab && (tab->xd.size() != spec.last_sample() + 1 ||
-              tab->ps.size() != 2 * spec.last_sample() * static_cast<std::size_t>(spec.steps_per_sample()) + 1))
-    tab = nullptr;
+  const SimTables* tab = fitting_tables(spec);
 
   PlantState<T> X{T(0.0), T(0.0), T(0.0)};
-  // First-order valve (plant.hpp): the spool starts at rest; e^(-dt/(2 tau)), e^(-dt/tau).
-  const double tau = spec.plant.valve_time_constant_s;
-  const bool valve = tau > 0.0;
-  const double eh = valve ? std::exp(-0.5 * dt / tau) : 0.0, e1 = valve ? std::exp(-dt / tau) : 0.0;
-  T spool = T(0.0);
-  MetricsAccumulator acc(tc);
+  T spool = T(0.0);  // a first-order valve's spool starts at rest
+  MetricsAccumulator::Sums acc;
   double ps0 = tab ? tab->ps[0] : supply_pressure(spec.plant, 0.0);
   std::size_t n = 0;  // plant step index
   for (std::size_t k = 0; k <= K; ++k) {
@@ -121,20 +143,16 @@ Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&&
     const T e = X[0] - xd[0];
     const T de = X[1] - xd[1];
     const T d = fuzzy ? (*fuzzy)(e, de) : T(0.0);
-    const T u = control_law(spec.controller, spec.model, X, xd, d);
-    const T usat = saturate(u, spec.plant.u_max);
-    const T v = dead_zone(usat, spec.plant.dead_zone);
-    const bool in_window = t >= spec.sim.t_start - 1e-12;
-    observe(Sample<T>{k, t, X, xd, e, de, u, v, ps0, in_window});
-    const double xv = value_of(X[0]), uv = value_of(u);
-    if (!(std::fabs(xv) <= spec.sim.x_limit) || !(std::fabs(uv) <= spec.sim.u_limit) ||
-        !std::isfinite(value_of(X[1])) || !std::isfinite(value_of(X[2]))) {
-      Metrics r = acc.finish();
+    const ControlOutput<T> o = controller_sample(c, X, xd, d);
+    const bool window = in_window(spec.sim, t);
+    observe(Sample<T>{k, t, X, xd, e, de, o.u, o.v, ps0, window});
+    if (o.diverged) {
+      Metrics r = MetricsAccumulator(tc, acc).finish();
       r.diverged = true;
       r.diverged_at_s = t;
       return r;
     }
-    if (in_window) acc.add(t, xv, value_of(e), uv, value_of(usat));
+    if (window) acc.add(true, t, value_of(X[0]), value_of(e), value_of(o.u), value_of(o.u_sat));
     if (k == K) break;
     for (int j = 0; j < m; ++j, ++n) {
       double psh, ps1;
@@ -145,16 +163,11 @@ Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&&
         psh = supply_pressure(spec.plant, static_cast<double>(n) * dt + 0.5 * dt);
         ps1 = supply_pressure(spec.plant, static_cast<double>(n + 1) * dt);
       }
-      if (valve) {
-        const ValveStages<T> vs = valve_stages(spec.plant.dead_zone, spool, usat, eh, e1);
-        rk4_step(spec.plant, pc, X, vs.v0, vs.vh, vs.v1, dt, ps0, psh, ps1);
-      } else {
-        rk4_step(spec.plant, pc, X, v, dt, ps0, psh, ps1);
-      }
+      plant_step(c, X, spool, o.u_sat, o.v, o.s, dt, ps0, psh, ps1);
       ps0 = ps1;
     }
   }
-  return acc.finish();
+  return MetricsAccumulator(tc, acc).finish();
 }
 
 /// One row of a trace at the controller rate. After the first eight (t, x, x_d, e, de, u, v, Ps):

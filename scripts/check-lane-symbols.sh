@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The lane kernels compiled with -mavx2 / -mavx512f (src/sim/lane_kernel_<isa>.cpp) must emit
+# no code that the linker could pick in place of a baseline function: every symbol such an
+# object file defines (strong, weak or unique) must belong to its own namespace
+# ehs::detail::<isa>, whose types no other file instantiates. An inline function or template of
+# the baseline (a std:: helper, a header function that was not inlined) emitted there as a weak
+# symbol could stand in for the baseline copy everywhere, and crash a CPU without that
+# instruction set. Usage: scripts/check-lane-symbols.sh BUILD_DIR. Prints the offenders and
+# exits 1 if there are any.
+set -euo pipefail
+build="${1:?usage: check-lane-symbols.sh BUILD_DIR}"
+status=0
+checked=0
+for isa in sse2 avx2 avx512; do
+  obj=$(find "$build" -path "*ehs.dir*" -name "lane_kernel_${isa}.cpp.o" | head -n 1)
+  if [ -z "$obj" ]; then continue; fi
+  checked=$((checked + 1))
+  # Defined symbols with their type letter; keep code and data (not local ones: t, d, r, b).
+  bad=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWVuDRB]$/ { $1 = ""; $2 = ""; print substr($0, 3) }' |
+        grep -v "^ehs::detail::${isa}::" | grep -v "ehs::detail::${isa}::Isa" || true)
+  if [ -n "$bad" ]; then
+    echo "lane_kernel_${isa}: symbols outside ehs::detail::${isa}:"
+    echo "$bad" | sed 's/^/  /'
+    status=1
+  fi
+done
+if [ "$checked" = 0 ]; then echo "no x86-64 lane kernel objects under $build (not an x86-64 build?)"; fi
+exit $status

@@ -7,18 +7,35 @@
 // lanes that diverge. The compensator's lane activation (a scan of all centres instead of the
 // scalar binary search) is the one algorithm of its own here.
 
-using L = Lanes<kLaneWidth, Isa>;
+using L = Lanes<kLaneWidth, Isa>;  // all lanes (the plant steps: two or more registers interleave)
 using M = LaneInt<kLaneWidth, Isa>;
+using G = Lanes<Isa::kWidth, Isa>;  // one register of lanes (the controller sample, group by group:
+using GM = LaneInt<Isa::kWidth, Isa>;  // its many live values then fit the register file)
+constexpr int kGroups = kLaneWidth / Isa::kWidth;
 
-[[gnu::always_inline]] inline L ld(const double* p) {
-  L v;
-  __builtin_memcpy(&v.v, p, sizeof v.v);
+/// The lanes of X at lane offset o from a row of doubles (integers).
+template <class X = L>
+[[gnu::always_inline]] inline X ld(const double* p, int o = 0) {
+  X v;
+  __builtin_memcpy(&v.r, p + o, sizeof v.r);
   return v;
 }
-[[gnu::always_inline]] inline M ldi(const std::int64_t* p) {
-  M v;
-  __builtin_memcpy(&v.v, p, sizeof v.v);
+template <class X = M>
+[[gnu::always_inline]] inline X ldi(const std::int64_t* p, int o = 0) {
+  X v;
+  __builtin_memcpy(&v.r, p + o, sizeof v.r);
   return v;
+}
+/// Register g of all lanes, and back.
+template <class A, class B>
+[[gnu::always_inline]] inline A piece(const B& x, int g) {
+  A a;
+  a.r[0] = x.r[g];
+  return a;
+}
+template <class A, class B>
+[[gnu::always_inline]] inline void put(A& x, int g, const B& y) {
+  x.r[g] = y.r[0];
 }
 
 /// activate<double>() (fuzzy/tsk.hpp) for every lane: for sorted centres std::upper_bound is
@@ -27,88 +44,110 @@ using M = LaneInt<kLaneWidth, Isa>;
 /// every lane's centres are sorted and NaN-free, so this is the same index. Ascending rows (j)
 /// give hi, lo_c and out_lo, descending ones (r) hi_c and out_hi: every pick is the exact centre
 /// (output) value, never a computed one.
+template <class X>
 struct Scan {
-  M hi{};                ///< centres <= x (a true mask is -1, so it is subtracted)
-  L lo_c{0.0}, hi_c{0.0};  ///< c[hi - 1], c[hi]
-  L out_lo{0.0}, out_hi{0.0};  ///< paired rules: the outputs of rows hi - 1 and hi
+  using XM = mask_t<X>;
+  XM hi{};                   ///< centres <= x (a true mask is -1, so it is subtracted)
+  X lo_c{0.0}, hi_c{0.0};    ///< c[hi - 1], c[hi]
+  X out_lo{0.0}, out_hi{0.0};  ///< paired rules: the outputs of rows hi - 1 and hi
 };
 
-template <bool Outputs>
-[[gnu::always_inline]] inline void scan(const LaneFuzzy& f, const double (*c)[kLaneWidth], const double* c_last, L x,
-                                        Scan& s) {
-  const int rows = f.rows;
-  s.hi_c = ld(c_last);
-  s.out_lo = ld(f.paired_out[0]);
-  for (int j = 0; j < rows; ++j) {
-    const int r = rows - 1 - j;
-    const L cj = ld(c[j]), cr = ld(c[r]);
-    const M below = cj <= x;
-    s.hi = s.hi - below;
-    s.lo_c = select(below, cj, s.lo_c);
-    const M r_below = cr <= x;
-    s.hi_c = select(r_below, s.hi_c, cr);
-    if constexpr (Outputs) {
-      s.out_lo = select(below, ld(f.paired_out[j]), s.out_lo);
-      s.out_hi = select(r_below, s.out_hi, ld(f.paired_out[r]));
-    }
+/// One row of the scan for one input.
+template <bool Outputs, class X>
+[[gnu::always_inline]] inline void scan_row(Scan<X>& s, X x, X cj, X cr, const double* oj, const double* orow, int o) {
+  const auto below = cj <= x;
+  s.hi = s.hi - below;
+  s.lo_c = select(below, cj, s.lo_c);
+  const auto r_below = cr <= x;
+  s.hi_c = select(r_below, s.hi_c, cr);
+  if constexpr (Outputs) {
+    s.out_lo = select(below, ld<X>(oj, o), s.out_lo);
+    s.out_hi = select(r_below, s.out_hi, ld<X>(orow, o));
   }
 }
 
+/// Both inputs in one pass over the rows (two independent chains side by side).
+template <bool Outputs, class X>
+[[gnu::always_inline]] inline void scan(const LaneFuzzy& f, int o, X e, X de, Scan<X>& se, Scan<X>& sd) {
+  const int rows = f.rows;
+  se.hi_c = ld<X>(f.ce_last, o);
+  sd.hi_c = ld<X>(f.cde_last, o);
+  se.out_lo = ld<X>(f.paired_out[0], o);
+  for (int j = 0; j < rows; ++j) {
+    const int r = rows - 1 - j;
+    scan_row<Outputs>(se, e, ld<X>(f.ce[j], o), ld<X>(f.ce[r], o), f.paired_out[j], f.paired_out[r], o);
+    scan_row<false>(sd, de, ld<X>(f.cde[j], o), ld<X>(f.cde[r], o), nullptr, nullptr, o);
+  }
+}
+
+template <class X>
 struct LaneSets {
-  ActiveSets<L> a;
-  M right;  ///< at the right shoulder
+  ActiveSets<X> a;
+  mask_t<X> right;  ///< at the right shoulder
 };
 
-[[gnu::always_inline]] inline LaneSets lane_sets(const Scan& s, const double* c0, const double* c_last,
-                                                 const std::int64_t* n1, L x) {
-  LaneSets r;
-  const M left = lnot(x > ld(c0));               // left shoulder, a single set, or NaN
-  r.right = lnot(left) & (x >= ld(c_last));      // right shoulder
-  const L width = s.hi_c - s.lo_c;
-  const L mu_hi = (x - s.lo_c) / width;
-  const L mu_lo = (s.hi_c - x) / width;
-  const M inner = lnot(left) & lnot(r.right);
-  r.a.lo = select(left, M(0), select(r.right, ldi(n1), M(s.hi - M(1))));
+template <class X>
+[[gnu::always_inline]] inline LaneSets<X> lane_sets(const Scan<X>& s, const double* c0, const double* c_last,
+                                                    const std::int64_t* n1, int o, X x) {
+  using XM = mask_t<X>;
+  LaneSets<X> r;
+  const XM left = lnot(x > ld<X>(c0, o));              // left shoulder, a single set, or NaN
+  r.right = lnot(left) & (x >= ld<X>(c_last, o));      // right shoulder
+  const X width = s.hi_c - s.lo_c;
+  const X mu_hi = (x - s.lo_c) / width;
+  const X mu_lo = (s.hi_c - x) / width;
+  const XM inner = lnot(left) & lnot(r.right);
+  r.a.lo = select(left, XM(0), select(r.right, ldi<XM>(n1, o), XM(s.hi - XM(1))));
   r.a.two = inner & (mu_hi > 0.0);
-  r.a.mu_lo = select(inner, mu_lo, L(1.0));
-  r.a.mu_hi = select(inner, mu_hi, L(0.0));
+  r.a.mu_lo = select(inner, mu_lo, X(1.0));
+  r.a.mu_hi = select(inner, mu_hi, X(0.0));
   return r;
 }
 
-/// TskCompensator<double>::operator()(e, de) of the lanes with f.on (any value elsewhere).
-[[gnu::always_inline]] inline L lane_fuzzy(const LaneFuzzy& f, L e, L de) {
-  Scan se, sd;
+/// TskCompensator<double>::operator()(e, de) of the lanes at offset o with f.on (any value
+/// elsewhere).
+template <class X>
+[[gnu::always_inline]] inline X lane_fuzzy(const LaneFuzzy& f, int o, X e, X de) {
+  using XM = mask_t<X>;
+  Scan<X> se, sd;
   if (f.all_paired)
-    scan<true>(f, f.ce, f.ce_last, e, se);
+    scan<true>(f, o, e, de, se, sd);
   else
-    scan<false>(f, f.ce, f.ce_last, e, se);
-  scan<false>(f, f.cde, f.cde_last, de, sd);
-  const LaneSets ae = lane_sets(se, f.ce[0], f.ce_last, f.ce_n1, e);
-  const LaneSets ad = lane_sets(sd, f.cde[0], f.cde_last, f.cde_n1, de);
-  const M on = ldi(f.on), paired = ldi(f.paired), product = ldi(f.product);
+    scan<false>(f, o, e, de, se, sd);
+  const LaneSets<X> ae = lane_sets(se, f.ce[0], f.ce_last, f.ce_n1, o, e);
+  const LaneSets<X> ad = lane_sets(sd, f.cde[0], f.cde_last, f.cde_n1, o, de);
+  const XM on = ldi<XM>(f.on, o), paired = ldi<XM>(f.paired, o), product = ldi<XM>(f.product, o);
   if (f.all_paired) {  // D depends on i only: out[lo_e + i], from the scan
     // out_lo is out[hi - 1] inside and out[0] left of c_1; at the right shoulder out[N - 1].
-    const L D0 = select(ae.right, ld(f.paired_out_last), se.out_lo);
-    const L D1 = se.out_hi;  // used only where two sets are active: out[hi]
-    return tsk_combine(ae.a, ad.a, paired, product, [&](int i, int, const M&) { return i == 0 ? D0 : D1; });
+    const X D0 = select(ae.right, ld<X>(f.paired_out_last, o), se.out_lo);
+    const X D1 = se.out_hi;  // used only where two sets are active: out[hi]
+    return tsk_combine(ae.a, ad.a, paired, product, [&](int i, int, const XM&) EHS_LAMBDA { return i == 0 ? D0 : D1; });
   }
-  const M nde = ldi(f.nde);
-  return tsk_combine(ae.a, ad.a, paired, product, [&](int i, int j, const M& fire) {
-    const M ie = ae.a.lo + M(i);
-    const M idx = select(fire & on, select(paired, ie, M(ie * nde + ad.a.lo + M(j))), M(0));
-    L r;
-    for (int l = 0; l < kLaneWidth; ++l) r.set(l, f.out[l][idx[l]]);
+  const XM nde = ldi<XM>(f.nde, o);
+  return tsk_combine(ae.a, ad.a, paired, product, [&](int i, int j, const XM& fire) EHS_LAMBDA {
+    const XM ie = ae.a.lo + XM(i);
+    const XM idx = select(fire & on, select(paired, ie, XM(ie * nde + ad.a.lo + XM(j))), XM(0));
+    X r;
+    for (int k = 0; k < X::width; ++k) r.set(k, f.out[o + k][idx[k]]);
     return r;
   });
 }
 
-/// Lane l of the sums, finished.
-inline Metrics finish_lane(const BasicMetricSums<L>& s, int l, double tc) {
+/// The window's sample count and times (common to all running lanes).
+struct Window {
+  std::size_t n;
+  double t_first, t_last;
+};
+
+/// Lane l of the sums (kept per register group), finished with the window's counters w.
+inline Metrics finish_lane(const BasicMetricSums<G> (&sums)[kGroups], int l, double tc, const Window& w) {
+  const BasicMetricSums<G>& s = sums[l / Isa::kWidth];
+  const int k = l % Isa::kWidth;
   MetricsAccumulator::Sums one;
-  one.n = s.n;
-  one.t_first = s.t_first;
-  one.t_last = s.t_last;
-  BasicMetricSums<L>::zip_fields([l](double& dst, const L& src) { dst = src[l]; }, one, s);
+  one.n = w.n;
+  one.t_first = w.t_first;
+  one.t_last = w.t_last;
+  BasicMetricSums<G>::zip_fields([k](double& dst, const G& src) { dst = src[k]; }, one, s);
   return MetricsAccumulator(tc, one).finish();
 }
 
@@ -137,13 +176,19 @@ void run(const LaneBatch& b, Metrics* out) {
   const std::size_t K = s0.last_sample();
 
   const LoopCoefficients<L> c = lane_coefficients(b);
+  LoopCoefficients<G> cg[kGroups];  // the same, one register group each
+  for (int g = 0; g < kGroups; ++g) {
+    cg[g].plant.friction = b.friction;
+    cg[g].valve = b.valve;
+    LoopCoefficients<G>::zip_fields([g](auto& dst, const auto& src) { dst.r[0] = src.r[g]; }, cg[g], c);
+  }
 
   PlantState<L> X{L(0.0), L(0.0), L(0.0)};
   L spool(0.0), u_sat(0.0), v(0.0), sv(0.0), d(0.0);
   std::array<L, 4> xd{L(0.0), L(0.0), L(0.0), L(0.0)};
   M active(0);
   for (int l = 0; l < n; ++l) active.set(l, -1);
-  BasicMetricSums<L> sums;
+  BasicMetricSums<G> sums[kGroups];
   // Stage pressures per lane (a parked lane keeps its last, finite ones), or one for all.
   L ps0(0.0), psh(0.0), ps1(0.0);
   for (int l = 0; l < kLaneWidth; ++l) {
@@ -166,18 +211,36 @@ void run(const LaneBatch& b, Metrics* out) {
         for (int i = 0; i < 4; ++i) xd[i].set(l, row[i]);
       }
     }
-    const L e = X[0] - xd[0], de = X[1] - xd[1];
     if (b.any_scalar_tsk)
       for (int l = 0; l < n; ++l)
-        if (b.scalar_tsk[l] && active[l] != 0) d.set(l, lane_tsk(*b.scalar_tsk[l], e[l], de[l]));
-    if (b.fuzzy.any) d = select(ldi(b.fuzzy.on), lane_fuzzy(b.fuzzy, e, de), d);
-    const ControlOutput<L> o = controller_sample(c, X, xd, d);
-    const M keep = active & lnot(o.diverged);
-    const M diverged = active & o.diverged;
+        if (b.scalar_tsk[l] && active[l] != 0) d.set(l, lane_tsk(*b.scalar_tsk[l], X[0][l] - xd[0][l], X[1][l] - xd[1][l]));
+    // The controller sample, one register group at a time.
+    const bool window = in_window(s0.sim, t);
+    // The window's counters before this sample: a lane that diverges here is finished with them
+    // (its own sums are not added to, since it is not kept).
+    const Window window_before{sums[0].n, sums[0].t_first, sums[0].t_last};
+    M keep, diverged;
+#pragma GCC unroll 8
+    for (int g = 0; g < kGroups; ++g) {
+      const PlantState<G> Xg{piece<G>(X[0], g), piece<G>(X[1], g), piece<G>(X[2], g)};
+      const std::array<G, 4> xdg{piece<G>(xd[0], g), piece<G>(xd[1], g), piece<G>(xd[2], g), piece<G>(xd[3], g)};
+      const G e = Xg[0] - xdg[0], de = Xg[1] - xdg[1];
+      G dg = piece<G>(d, g);
+      if (b.fuzzy.any) dg = select(ldi<GM>(b.fuzzy.on, g * Isa::kWidth), lane_fuzzy(b.fuzzy, g * Isa::kWidth, e, de), dg);
+      const ControlOutput<G> o = controller_sample(cg[g], Xg, xdg, dg);
+      const GM act = piece<GM>(active, g);
+      const GM kg = act & lnot(o.diverged);
+      put(diverged, g, GM(act & o.diverged));
+      put(keep, g, kg);
+      put(v, g, select(kg, o.v, G(0.0)));
+      put(sv, g, select(kg, o.s, G(0.0)));
+      put(u_sat, g, select(kg, o.u_sat, G(0.0)));
+      if (window) sums[g].add(kg, t, Xg[0], e, o.u, o.u_sat);
+    }
     if (any_of(diverged)) {
       for (int l = 0; l < n; ++l) {
         if (diverged[l] == 0) continue;
-        out[l] = finish_lane(sums, l, tc);
+        out[l] = finish_lane(sums, l, tc, window_before);
         out[l].diverged = true;
         out[l].diverged_at_s = t;
         --remaining;
@@ -189,10 +252,6 @@ void run(const LaneBatch& b, Metrics* out) {
       spool = select(keep, spool, L(0.0));
       d = select(keep, d, L(0.0));
     }
-    v = select(keep, o.v, L(0.0));
-    sv = select(keep, o.s, L(0.0));
-    u_sat = select(keep, o.u_sat, L(0.0));
-    if (in_window(s0.sim, t)) sums.add(keep, t, X[0], e, o.u, o.u_sat);
     if (remaining == 0) return;
     if (k == K) break;
     if (b.shared) {
@@ -220,7 +279,7 @@ void run(const LaneBatch& b, Metrics* out) {
     }
   }
   for (int l = 0; l < n; ++l)
-    if (active[l] != 0) out[l] = finish_lane(sums, l, tc);
+    if (active[l] != 0) out[l] = finish_lane(sums, l, tc, {sums[0].n, sums[0].t_first, sums[0].t_last});
 }
 
 /// The lane floor (bench/tuning_bench.cpp): `steps` plant steps of every lane from rest with v

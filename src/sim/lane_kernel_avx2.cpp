@@ -1,7 +1,6 @@
 // The avx2 lane kernel: lane_kernel.inc compiled with -mavx2 (CMakeLists.txt; four lanes per register).
 // Only types tagged with this file's Isa are instantiated here, so nothing this file emits can
-// stand in for a baseline function elsewhere (tests/lanes_test.cpp checks the object files'
-// weak symbols).
+// stand in for a baseline function elsewhere (scripts/check-lane-symbols.sh checks the object).
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -10,29 +9,15 @@
 #include "lane_kernel.hpp"
 
 namespace ehs::detail::avx2 {
-/// The lanes of a vector as register-sized pieces.
-template <class R, class V, class F>
-[[gnu::always_inline]] inline V by_piece(V x, F f) {
-  constexpr int pieces = sizeof(V) / sizeof(R);
-  R p[pieces];
-  std::memcpy(p, &x, sizeof x);
-  for (int i = 0; i < pieces; ++i) p[i] = f(p[i]);
-  std::memcpy(&x, p, sizeof x);
-  return x;
-}
-
 struct Isa {
+  static constexpr int kWidth = 4;  // lanes per register
   template <class V>
   [[gnu::always_inline]] static V sqrt(V x) {
-    return by_piece<__m256d>(x, [](__m256d p) { return _mm256_sqrt_pd(p); });
+    return (V)_mm256_sqrt_pd((__m256d)x);
   }
   template <class M>
   [[gnu::always_inline]] static bool any(M m) {
-    __m256d p[sizeof(M) / 32];
-    std::memcpy(p, &m, sizeof m);
-    int bits = 0;
-    for (const __m256d& q : p) bits |= _mm256_movemask_pd(q);
-    return bits != 0;
+    return _mm256_movemask_pd((__m256d)m) != 0;
   }
 };
 #include "lane_kernel.inc"

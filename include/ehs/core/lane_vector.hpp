@@ -30,6 +30,8 @@
 /// into a caller whose target is a superset of its own), and the double/Jet loops keep the
 /// RK4 stages in registers (docs/performance.md).
 #define EHS_INLINE [[gnu::always_inline]] inline
+/// The same for a lambda of the body: `[&](int g) EHS_LAMBDA { ... }`.
+#define EHS_LAMBDA __attribute__((always_inline))
 
 namespace ehs {
 
@@ -50,33 +52,63 @@ EHS_VECTOR_OF(4)
 EHS_VECTOR_OF(8)
 #undef EHS_VECTOR_OF
 
-/// W doubles, one per lane.
+/// W doubles, one per lane, held as W / Isa::kWidth registers of the instruction set (a vector
+/// wider than the registers would be lowered lane by lane for selects).
 template <int W, class Isa>
 struct Lanes {
-  using V = typename VectorOf<W>::Double;
   static constexpr int width = W;
-  V v;
+  static constexpr int kPer = Isa::kWidth;  ///< lanes per register
+  static constexpr int kRegs = W / kPer;
+  using V = typename VectorOf<kPer>::Double;
+  V r[kRegs];
 
   Lanes() = default;
-  EHS_INLINE Lanes(double x) : v(V{} + x) {}  // NOLINT: a double broadcasts, as in scalar code
-  EHS_INLINE explicit Lanes(V x) : v(x) {}
-  EHS_INLINE double operator[](int l) const { return v[l]; }
-  EHS_INLINE void set(int l, double x) { v[l] = x; }
-  EHS_INLINE Lanes& operator+=(const Lanes& b) { v += b.v; return *this; }
+  EHS_INLINE Lanes(double x) {  // NOLINT: a double broadcasts, as in scalar code
+#pragma GCC unroll 8
+    for (int g = 0; g < kRegs; ++g) r[g] = V{} + x;
+  }
+  // Copies register by register: a plain struct copy is done in 16-byte pieces (GCC's
+  // move-by-pieces), which the next full-register load cannot forward from (a stall per copy).
+  EHS_INLINE Lanes(const Lanes& o) {
+#pragma GCC unroll 8
+    for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
+  }
+  EHS_INLINE Lanes& operator=(const Lanes& o) {
+#pragma GCC unroll 8
+    for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
+    return *this;
+  }
+  EHS_INLINE double operator[](int l) const { return r[l / kPer][l % kPer]; }
+  EHS_INLINE void set(int l, double x) { r[l / kPer][l % kPer] = x; }
 };
 
 /// W 64-bit integers: lane masks (all bits set = true, 0 = false) and table indices.
 template <int W, class Isa>
 struct LaneInt {
-  using V = typename VectorOf<W>::Int;
   static constexpr int width = W;
-  V v;
+  static constexpr int kPer = Isa::kWidth;
+  static constexpr int kRegs = W / kPer;
+  using V = typename VectorOf<kPer>::Int;
+  V r[kRegs];
 
   LaneInt() = default;
-  EHS_INLINE LaneInt(std::int64_t x) : v(V{} + x) {}  // NOLINT
-  EHS_INLINE explicit LaneInt(V x) : v(x) {}
-  EHS_INLINE std::int64_t operator[](int l) const { return v[l]; }
-  EHS_INLINE void set(int l, std::int64_t x) { v[l] = x; }
+  EHS_INLINE LaneInt(std::int64_t x) {  // NOLINT
+#pragma GCC unroll 8
+    for (int g = 0; g < kRegs; ++g) r[g] = V{} + x;
+  }
+  // Copies register by register: a plain struct copy is done in 16-byte pieces (GCC's
+  // move-by-pieces), which the next full-register load cannot forward from (a stall per copy).
+  EHS_INLINE LaneInt(const LaneInt& o) {
+#pragma GCC unroll 8
+    for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
+  }
+  EHS_INLINE LaneInt& operator=(const LaneInt& o) {
+#pragma GCC unroll 8
+    for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
+    return *this;
+  }
+  EHS_INLINE std::int64_t operator[](int l) const { return r[l / kPer][l % kPer]; }
+  EHS_INLINE void set(int l, std::int64_t x) { r[l / kPer][l % kPer] = x; }
 };
 
 template <class T>
@@ -121,112 +153,96 @@ EHS_INLINE double sign_of(const T& x) {
   return sgn(x);
 }
 
-// --- Lanes ---
+// --- Lanes: every operation register by register ---
 
-#define EHS_LANES_BINARY(op)                                                                           \
-  template <int W, class I>                                                                            \
-  EHS_INLINE Lanes<W, I> operator op(const Lanes<W, I>& a, const Lanes<W, I>& b) {                     \
-    return Lanes<W, I>(a.v op b.v);                                                                    \
-  }                                                                                                    \
-  template <int W, class I>                                                                            \
-  EHS_INLINE Lanes<W, I> operator op(const Lanes<W, I>& a, double b) {                                 \
-    return Lanes<W, I>(a.v op b);                                                                      \
-  }                                                                                                    \
-  template <int W, class I>                                                                            \
-  EHS_INLINE Lanes<W, I> operator op(double a, const Lanes<W, I>& b) {                                 \
-    return Lanes<W, I>(a op b.v);                                                                      \
-  }
-EHS_LANES_BINARY(+)
-EHS_LANES_BINARY(-)
-EHS_LANES_BINARY(*)
-EHS_LANES_BINARY(/)
-#undef EHS_LANES_BINARY
-
-template <int W, class I>
-EHS_INLINE Lanes<W, I> operator-(const Lanes<W, I>& a) {
-  return Lanes<W, I>(-a.v);
+/// out.r[g] = f(g) for every register g.
+template <class Out, class F>
+EHS_INLINE Out per_register(F&& f) {
+  Out o;
+#pragma GCC unroll 8
+  for (int g = 0; g < Out::kRegs; ++g) o.r[g] = f(g);
+  return o;
 }
 
-#define EHS_LANES_COMPARE(op)                                                                          \
-  template <int W, class I>                                                                            \
-  EHS_INLINE LaneInt<W, I> operator op(const Lanes<W, I>& a, const Lanes<W, I>& b) {                   \
-    return LaneInt<W, I>(a.v op b.v);                                                                  \
-  }                                                                                                    \
-  template <int W, class I>                                                                            \
-  EHS_INLINE LaneInt<W, I> operator op(const Lanes<W, I>& a, double b) {                               \
-    return LaneInt<W, I>(a.v op b);                                                                    \
-  }                                                                                                    \
-  template <int W, class I>                                                                            \
-  EHS_INLINE LaneInt<W, I> operator op(double a, const Lanes<W, I>& b) {                               \
-    return LaneInt<W, I>(a op b.v);                                                                    \
+#define EHS_LANES_BINARY(op, Ret, A, B, ea, eb)                                   \
+  template <int W, class I>                                                      \
+  EHS_INLINE Ret<W, I> operator op(const A& a, const B& b) {                     \
+    return per_register<Ret<W, I>>([&](int g) EHS_LAMBDA { return ea op eb; });             \
   }
+#define EHS_LANES_ARITH(op)                                                                  \
+  EHS_LANES_BINARY(op, Lanes, Lanes<W EHS_COMMA I>, Lanes<W EHS_COMMA I>, a.r[g], b.r[g])   \
+  EHS_LANES_BINARY(op, Lanes, Lanes<W EHS_COMMA I>, double, a.r[g], b)                      \
+  EHS_LANES_BINARY(op, Lanes, double, Lanes<W EHS_COMMA I>, a, b.r[g])
+#define EHS_LANES_COMPARE(op)                                                                \
+  EHS_LANES_BINARY(op, LaneInt, Lanes<W EHS_COMMA I>, Lanes<W EHS_COMMA I>, a.r[g], b.r[g]) \
+  EHS_LANES_BINARY(op, LaneInt, Lanes<W EHS_COMMA I>, double, a.r[g], b)                    \
+  EHS_LANES_BINARY(op, LaneInt, double, Lanes<W EHS_COMMA I>, a, b.r[g])
+#define EHS_LANES_INT(op) \
+  EHS_LANES_BINARY(op, LaneInt, LaneInt<W EHS_COMMA I>, LaneInt<W EHS_COMMA I>, a.r[g], b.r[g])
+#define EHS_COMMA ,
+EHS_LANES_ARITH(+)
+EHS_LANES_ARITH(-)
+EHS_LANES_ARITH(*)
+EHS_LANES_ARITH(/)
 EHS_LANES_COMPARE(<)
 EHS_LANES_COMPARE(<=)
 EHS_LANES_COMPARE(>)
 EHS_LANES_COMPARE(>=)
+EHS_LANES_INT(&)
+EHS_LANES_INT(|)
+EHS_LANES_INT(+)
+EHS_LANES_INT(-)
+EHS_LANES_INT(*)
+EHS_LANES_INT(==)
+#undef EHS_COMMA
+#undef EHS_LANES_INT
 #undef EHS_LANES_COMPARE
+#undef EHS_LANES_ARITH
+#undef EHS_LANES_BINARY
 
-// Integer lanes: mask logic and index arithmetic.
 template <int W, class I>
-EHS_INLINE LaneInt<W, I> operator&(const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(a.v & b.v);
-}
-template <int W, class I>
-EHS_INLINE LaneInt<W, I> operator|(const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(a.v | b.v);
-}
-template <int W, class I>
-EHS_INLINE LaneInt<W, I> operator+(const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(a.v + b.v);
-}
-template <int W, class I>
-EHS_INLINE LaneInt<W, I> operator-(const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(a.v - b.v);
-}
-template <int W, class I>
-EHS_INLINE LaneInt<W, I> operator*(const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(a.v * b.v);
-}
-template <int W, class I>
-EHS_INLINE LaneInt<W, I> operator==(const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(a.v == b.v);
+EHS_INLINE Lanes<W, I> operator-(const Lanes<W, I>& a) {
+  return per_register<Lanes<W, I>>([&](int g) EHS_LAMBDA { return -a.r[g]; });
 }
 template <int W, class I>
 EHS_INLINE LaneInt<W, I> lnot(const LaneInt<W, I>& m) {
-  return LaneInt<W, I>(~m.v);
+  return per_register<LaneInt<W, I>>([&](int g) EHS_LAMBDA { return ~m.r[g]; });
 }
 template <int W, class I>
 EHS_INLINE bool any_of(const LaneInt<W, I>& m) {
-  return I::any(m.v);
+  typename LaneInt<W, I>::V a{};
+#pragma GCC unroll 8
+  for (int g = 0; g < LaneInt<W, I>::kRegs; ++g) a |= m.r[g];
+  return I::any(a);
 }
 
 template <int W, class I>
 EHS_INLINE Lanes<W, I> select(const LaneInt<W, I>& m, const Lanes<W, I>& a, const Lanes<W, I>& b) {
-  return Lanes<W, I>(m.v ? a.v : b.v);
+  return per_register<Lanes<W, I>>([&](int g) EHS_LAMBDA { return m.r[g] ? a.r[g] : b.r[g]; });
 }
 template <int W, class I>
 EHS_INLINE LaneInt<W, I> select(const LaneInt<W, I>& m, const LaneInt<W, I>& a, const LaneInt<W, I>& b) {
-  return LaneInt<W, I>(m.v ? a.v : b.v);
+  return per_register<LaneInt<W, I>>([&](int g) EHS_LAMBDA { return m.r[g] ? a.r[g] : b.r[g]; });
 }
 
 /// Correctly rounded square root of every lane (the instruction set's; never of a negative
 /// number in the body).
 template <int W, class I>
 EHS_INLINE Lanes<W, I> sqrt(const Lanes<W, I>& x) {
-  return Lanes<W, I>(I::sqrt(x.v));
+  return per_register<Lanes<W, I>>([&](int g) EHS_LAMBDA { return I::sqrt(x.r[g]); });
 }
 /// |x|: clears the sign bit (NaN stays NaN, as std::fabs).
 template <int W, class I>
 EHS_INLINE Lanes<W, I> fabs(const Lanes<W, I>& x) {
   using M = typename LaneInt<W, I>::V;
   using V = typename Lanes<W, I>::V;
-  return Lanes<W, I>((V)((M)x.v & 0x7fffffffffffffffLL));
+  return per_register<Lanes<W, I>>([&](int g) EHS_LAMBDA { return (V)((M)x.r[g] & 0x7fffffffffffffffLL); });
 }
 /// std::tanh lane by lane (only the Coulomb-friction term uses it).
 template <int W, class I>
 EHS_INLINE Lanes<W, I> tanh(const Lanes<W, I>& x) {
   Lanes<W, I> r;
-  for (int l = 0; l < W; ++l) r.v[l] = std::tanh(x.v[l]);
+  for (int l = 0; l < W; ++l) r.set(l, std::tanh(x[l]));
   return r;
 }
 /// sgn() lane by lane: 1, -1 or 0 (zero and NaN).

@@ -112,10 +112,10 @@ EHS_INLINE T tsk_combine(const ActiveSets<T>& ae, const ActiveSets<T>& ad, const
   const mask_t<T> f10 = ae.two & (grid | (ae.lo + I(1) == ad.lo));
   const mask_t<T> f11 = ae.two & ad.two & (grid | (ae.lo == ad.lo));
   T num(0.0), den(0.0);
-  auto add = [&](const mask_t<T>& fire, const T& me, const T& md, int i, int j) {
+  auto add = [&](const mask_t<T>& fire, const T& me, const T& md, int i, int j) EHS_LAMBDA {
     const T w = select(product, T(me * md), select(me <= md, me, md));
-    num = choose(fire, [&] { return T(num + w * D(i, j, fire)); }, [&] { return num; });
-    den = choose(fire, [&] { return T(den + w); }, [&] { return den; });
+    num = choose(fire, [&]() EHS_LAMBDA { return T(num + w * D(i, j, fire)); }, [&]() EHS_LAMBDA { return num; });
+    den = choose(fire, [&]() EHS_LAMBDA { return T(den + w); }, [&]() EHS_LAMBDA { return den; });
   };
   add(f00, ae.mu_lo, ad.mu_lo, 0, 0);
   add(f01, ae.mu_lo, ad.mu_hi, 0, 1);
@@ -141,7 +141,7 @@ class TskCompensator {
     const ActiveSets<T> ad = active_sets(activate<T>(cde_, de));
     const bool paired = rules_ == RuleBase::paired;
     const int nde = static_cast<int>(cde_.size());
-    return tsk_combine(ae, ad, paired, tnorm_ == TNorm::product, [&](int i, int j, bool) -> const T& {
+    return tsk_combine(ae, ad, paired, tnorm_ == TNorm::product, [&](int i, int j, bool) EHS_LAMBDA -> const T& {
       return paired ? out_[ae.lo + i] : out_[(ae.lo + i) * nde + ad.lo + j];
     });
   }

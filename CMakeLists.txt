@@ -64,7 +64,8 @@ add_library(ehs::tune ALIAS ehs_tune)
 target_link_libraries(ehs_tune PUBLIC ehs::optimizers)
 
 # --- batch: concurrent tuning jobs with resume, summaries, Pareto sweeps ---
-add_library(ehs_batch src/batch/batch.cpp)
+add_library(ehs_batch src/batch/jobs_file.cpp src/batch/resume.cpp src/batch/scheduler.cpp src/batch/batch_report.cpp
+                      src/batch/batch_summary.cpp src/batch/shards.cpp src/batch/pareto_batch.cpp)
 add_library(ehs::batch ALIAS ehs_batch)
 target_link_libraries(ehs_batch PUBLIC ehs::tune)
 

@@ -1,0 +1,58 @@
+#pragma once
+// Private to src/batch: the text the batch's parts share (numbers and quotes in messages, the
+// unknown-method message, and the cells its summaries read from tuned-result documents).
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "ehs/core/format.hpp"
+#include "ehs/tune/tuner.hpp"
+
+namespace ehs::batch_text {
+
+inline std::string g(double v, int prec = 6) { return format_g(v, prec); }
+
+inline std::string dq(const std::string& s) { return "\"" + s + "\""; }
+
+inline std::vector<std::string> method_names() {
+  std::vector<std::string> v;
+  for (const auto& m : all_methods()) v.push_back(m.name);
+  return v;
+}
+
+/// "is "x" (expected a method of `ehstune methods`); did you mean "y"?"
+inline std::string bad_method_what(const std::string& m) {
+  const std::string near = closest_name(m, method_names());
+  return "is " + dq(m) + " (expected a method of `ehstune methods`)" +
+         (near.empty() ? std::string() : "; did you mean " + dq(near) + "?");
+}
+
+inline const nlohmann::json* at(const nlohmann::json& j, const char* pointer) {
+  if (!j.is_object()) return nullptr;
+  const nlohmann::json::json_pointer p(pointer);
+  if (!j.contains(p)) return nullptr;
+  return &j.at(p);
+}
+
+inline nlohmann::json number_at(const nlohmann::json& j, const char* pointer) {
+  const nlohmann::json* v = at(j, pointer);
+  return v && v->is_number() ? *v : nlohmann::json(nullptr);
+}
+
+inline std::string cell(const nlohmann::json& v, int prec = 5) {
+  if (v.is_number_float()) return g(v.get<double>(), prec);
+  if (v.is_number()) return v.dump();
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  return "–";
+}
+
+inline std::string relative_to(const std::string& file, const std::string& dir) {
+  std::error_code ec;
+  const std::filesystem::path rel = std::filesystem::path(file).lexically_relative(std::filesystem::path(dir));
+  return rel.empty() ? file : rel.string();
+}
+
+}  // namespace ehs::batch_text

@@ -26,6 +26,16 @@ std::vector<std::size_t> unfinished_jobs(const BatchReport& r) {
   return v;
 }
 
+std::string unfinished_list(const Batch& b, const BatchReport& r, const std::vector<std::size_t>& idx) {
+  std::string s;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const auto& o = r.jobs[idx[k]];
+    s += (k ? ", " : "") + b.jobs[idx[k]].name + " (" + name_of(o.status) +
+         (o.error.empty() ? std::string() : ": " + o.error) + ")";
+  }
+  return s;
+}
+
 void rethrow_first_error(const BatchReport& r) {
   for (const auto& j : r.jobs)
     if (j.error_ptr) std::rethrow_exception(j.error_ptr);

@@ -44,6 +44,12 @@ void check_out_dir(const std::string& dir) {
   ::unlink(tmpl.c_str());
 }
 
+void check_batch_outputs(const Batch& b, const std::string& stem, const std::string& option) {
+  const fs::path dir(b.out_dir);
+  for (const auto& j : b.jobs) check_output_file((dir / (j.name + ".json")).string(), option);
+  for (const char* ext : {".json", ".md"}) check_output_file((dir / (stem + ext)).string(), option);
+}
+
 Schedule plan_schedule(std::size_t pending_jobs, int cores) {
   Schedule s;
   cores = std::max(1, cores);

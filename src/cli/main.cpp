@@ -378,20 +378,7 @@ int batch_exit_code(const ehs::Batch& b, const ehs::BatchReport& r) {
   return rc;
 }
 
-/// "a (no output), b (failed: ...)" for the unfinished jobs of a report.
-std::string unfinished_list(const ehs::Batch& b, const ehs::BatchReport& r, const std::vector<std::size_t>& idx) {
-  std::string s;
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    const auto& o = r.jobs[idx[k]];
-    s += (k ? ", " : "") + b.jobs[idx[k]].name + " (" + ehs::name_of(o.status) +
-         (o.error.empty() ? std::string() : ": " + o.error) + ")";
-  }
-  return s;
-}
-
 /// `ehstune batch JOBS --merge`: the summary of every shard's outputs.
-void check_batch_outputs(const ehs::Batch& b, const std::string& stem, const std::string& option);
-
 int cmd_batch_merge(const ehs::Batch& b, const BatchArgs& a) {
   const ehs::BatchReport r = ehs::merge_batch(b);
   const auto left = ehs::unfinished_jobs(r);
@@ -402,7 +389,7 @@ int cmd_batch_merge(const ehs::Batch& b, const BatchArgs& a) {
   std::printf("summary: %s\nsummary: %s\n", r.summary_json.c_str(), r.summary_md.c_str());
   if (left.empty()) return 0;
   std::fprintf(stderr, "ehstune: error: %s: %zu of %zu jobs are not finished: %s; run their shards again (or `ehstune batch %s`) to finish them\n",
-               a.file.c_str(), left.size(), b.jobs.size(), unfinished_list(b, r, left).c_str(), a.file.c_str());
+               a.file.c_str(), left.size(), b.jobs.size(), ehs::unfinished_list(b, r, left).c_str(), a.file.c_str());
   return 1;
 }
 
@@ -507,7 +494,7 @@ int cmd_batch_mpi(const BatchArgs& a) {
     }
     if (s.rank() == 0) {
       ehs::check_output_dir(b.out_dir, a.out_dir.empty() ? "out_dir" : "--out-dir");
-      check_batch_outputs(b, stem, a.out_dir.empty() ? "out_dir" : "--out-dir");
+      ehs::check_batch_outputs(b, stem, a.out_dir.empty() ? "out_dir" : "--out-dir");
     }
   });
   if (rc) return rc;
@@ -584,7 +571,7 @@ int cmd_batch_mpi(const BatchArgs& a) {
     const auto left = ehs::unfinished_jobs(rep);
     if (left.empty()) return;
     const std::string line = "ehstune: error: " + a.file + ": stopped by " + stop_cause() + " with " + std::to_string(left.size()) +
-                             " unfinished jobs: " + unfinished_list(b, rep, left) + "; run the same command again to finish them\n";
+                             " unfinished jobs: " + ehs::unfinished_list(b, rep, left) + "; run the same command again to finish them\n";
     if (line == said) return;
     said = line;
     std::fputs(line.c_str(), stderr);
@@ -616,14 +603,6 @@ int cmd_batch_mpi(const BatchArgs& a) {
 }
 #endif
 
-/// Every file the batch (or shard) will write, checked before any work: a job output or summary
-/// name in out_dir that is a FIFO, device or socket is refused at once, not after the run.
-void check_batch_outputs(const ehs::Batch& b, const std::string& stem, const std::string& option) {
-  const std::filesystem::path dir(b.out_dir);
-  for (const auto& j : b.jobs) ehs::check_output_file((dir / (j.name + ".json")).string(), option);
-  for (const char* ext : {".json", ".md"}) ehs::check_output_file((dir / (stem + ext)).string(), option);
-}
-
 int cmd_batch(const BatchArgs& a) {
 #ifdef EHS_WITH_MPI
   if (mpi_parallel()) return cmd_batch_mpi(a);
@@ -635,16 +614,16 @@ int cmd_batch(const BatchArgs& a) {
   if (a.merge) {
     ehs::Batch summary_only = b;
     summary_only.jobs.clear();
-    check_batch_outputs(summary_only, "summary", option);
+    ehs::check_batch_outputs(summary_only, "summary", option);
     return cmd_batch_merge(b, a);
   }
   if (a.shard.empty()) {
-    check_batch_outputs(b, "summary", option);
+    ehs::check_batch_outputs(b, "summary", option);
     return batch_exit_code(b, run_batch_cli(b, a));
   }
   const ehs::Shard sh = ehs::parse_shard(a.shard);
   const ehs::Batch part = ehs::shard_of(b, sh);
-  check_batch_outputs(part, "summary.shard-" + ehs::shard_name(sh), option);
+  ehs::check_batch_outputs(part, "summary.shard-" + ehs::shard_name(sh), option);
   if (!a.quiet)
     std::fprintf(stderr, "shard %d/%d: %zu of %zu jobs (assigned by the hash of their names)\n", sh.index, sh.count,
                  part.jobs.size(), b.jobs.size());

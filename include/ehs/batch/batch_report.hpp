@@ -45,6 +45,9 @@ struct BatchReport {
 /// Jobs neither done nor skipped (pending, interrupted, failed), in file order.
 std::vector<std::size_t> unfinished_jobs(const BatchReport& r);
 
+/// "a (pending: no output), b (failed: ...)" for the jobs `idx` of a report (unfinished_jobs).
+std::string unfinished_list(const Batch& b, const BatchReport& r, const std::vector<std::size_t>& idx);
+
 /// Rethrows the first failed job's exception (in job order), if any.
 void rethrow_first_error(const BatchReport& r);
 

@@ -59,5 +59,9 @@ std::string record_result(const BatchJob& job, nlohmann::json doc, JobOutcome& o
 std::string record_failure(const BatchJob& job, const std::string& error, std::exception_ptr e, JobOutcome& out);
 /// Creates `dir` if needed and checks that a file can be written there; OutputError otherwise.
 void check_out_dir(const std::string& dir);
+/// Every file the batch (or shard) will write, checked before any work: a job output or summary
+/// name in out_dir that is a FIFO, device or socket is refused at once, not after the run.
+/// `option` names the setting in the message ("out_dir" or "--out-dir").
+void check_batch_outputs(const Batch& b, const std::string& stem, const std::string& option);
 
 }  // namespace ehs

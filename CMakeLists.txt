@@ -89,6 +89,11 @@ add_library(ehs_identify src/identify/data.cpp src/identify/identify.cpp)
 add_library(ehs::identify ALIAS ehs_identify)
 target_link_libraries(ehs_identify PUBLIC ehs::ehs PRIVATE Ceres::ceres Eigen3::Eigen)
 
+# --- MPI messages: the typed encoding between ranks (MPI-free: tested in the plain build) ---
+add_library(ehs_mpi_message src/mpi/message.cpp)
+add_library(ehs::mpi_message ALIAS ehs_mpi_message)
+target_link_libraries(ehs_mpi_message PUBLIC ehs::ehs)
+
 # --- CLI: a thin main over the libraries ---
 add_executable(ehstune src/cli/main.cpp src/cli/identify_command.cpp)
 target_link_libraries(ehstune PRIVATE ehs::identify)

@@ -106,7 +106,7 @@ if(EHS_WITH_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; no deprecated C++ bindings
   find_package(MPI 3.0 REQUIRED COMPONENTS CXX)
   target_sources(ehstune PRIVATE src/mpi/farm.cpp)
-  target_link_libraries(ehstune PRIVATE MPI::MPI_CXX)
+  target_link_libraries(ehstune PRIVATE ehs::mpi_message MPI::MPI_CXX)
   target_compile_definitions(ehstune PRIVATE EHS_WITH_MPI=1)
 endif()
 

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <deque>
 #include <limits>
 #include <map>
@@ -18,11 +17,14 @@
 #include <thread>
 #include <utility>
 
+#include "ehs/mpi/message.hpp"
+
 namespace ehs::mpi {
 
 namespace {
 
-enum Tag : int { kReady = 1, kResult = 2, kTask = 3, kStop = 4 };
+/// Every farm message travels with this tag; its first byte says what it is (ehs/mpi/message.hpp).
+constexpr int kFarmTag = 1;
 
 void check(int rc, const char* what) {
   if (rc == MPI_SUCCESS) return;
@@ -32,22 +34,10 @@ void check(int rc, const char* what) {
   throw std::runtime_error(std::string("MPI: ") + what + ": " + std::string(msg, static_cast<std::size_t>(len)));
 }
 
-void put_u64(std::string& buf, std::uint64_t v) {
-  char b[8];
-  std::memcpy(b, &v, 8);
-  buf.append(b, 8);
-}
-
-std::uint64_t get_u64(const char* p) {
-  std::uint64_t v;
-  std::memcpy(&v, p, 8);
-  return v;
-}
-
-void send_bytes(const std::string& buf, int dest, int tag) {
+void send_bytes(const std::string& buf, int dest) {
   if (buf.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw std::runtime_error("MPI: a message of " + std::to_string(buf.size()) + " bytes is over 2 GiB");
-  check(MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send");
+  check(MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, dest, kFarmTag, MPI_COMM_WORLD), "MPI_Send");
 }
 
 /// Receives the message `st` describes (from MPI_Probe/Iprobe).
@@ -72,22 +62,22 @@ std::string run_work(const FarmHooks& hooks, std::uint64_t t) {
 }
 
 void worker_loop(const FarmHooks& hooks) {
-  send_bytes(std::string(), 0, kReady);
+  send_bytes(ReadyMessage{}.encode(), 0);
   for (;;) {
     MPI_Status st;
-    check(MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st), "MPI_Probe");
+    check(MPI_Probe(0, kFarmTag, MPI_COMM_WORLD, &st), "MPI_Probe");
     const std::string msg = recv_bytes(st);
-    if (st.MPI_TAG == kStop) return;
-    if (st.MPI_TAG != kTask || msg.size() != 8) throw std::runtime_error("MPI: unexpected message from rank 0");
-    const std::uint64_t t = get_u64(msg.data());
-    std::string out;
-    put_u64(out, t);
-    std::string payload = run_work(hooks, t);
+    if (kind_of(msg) == MessageKind::stop) {
+      StopMessage::decode(msg);
+      return;
+    }
+    ResultMessage out;
+    out.task = TaskMessage::decode(msg).task;
+    out.payload = run_work(hooks, out.task);
     // A rank that got a signal itself says so with its result: the whole run stops, as a
     // single-process batch stops on a signal (no further task starts anywhere).
-    out.push_back(hooks.stop && hooks.stop() ? 1 : 0);
-    out += payload;
-    send_bytes(out, 0, kResult);
+    out.leaving = hooks.stop && hooks.stop();
+    send_bytes(out.encode(), 0);
   }
 }
 
@@ -228,29 +218,29 @@ FarmReport farm(const Session& s, const std::vector<std::uint64_t>& tasks, const
       if (active > 0) {
         int flag = 0;
         MPI_Status st;
-        check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+        check(MPI_Iprobe(MPI_ANY_SOURCE, kFarmTag, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
         if (flag) {
           did = true;
           const int src = st.MPI_SOURCE;
-          std::string msg = recv_bytes(st);
-          if (st.MPI_TAG == kResult) {
-            if (msg.size() < 9) throw std::runtime_error("MPI: short result message from rank " + std::to_string(src));
-            const std::uint64_t t = get_u64(msg.data());
-            const bool leaving = msg[8] != 0;
-            reported.insert(t);
-            ++rep.tasks_per_rank[static_cast<std::size_t>(src)];
-            if (hooks.on_result) hooks.on_result(t, src, msg.substr(9));
-            if (leaving) stop_all();
-          } else if (st.MPI_TAG != kReady) {
-            throw std::runtime_error("MPI: unexpected message from rank " + std::to_string(src));
+          const std::string msg = recv_bytes(st);
+          try {
+            if (kind_of(msg) == MessageKind::ready) {
+              ReadyMessage::decode(msg);
+            } else {
+              ResultMessage r = ResultMessage::decode(msg);
+              reported.insert(r.task);
+              ++rep.tasks_per_rank[static_cast<std::size_t>(src)];
+              if (hooks.on_result) hooks.on_result(r.task, src, std::move(r.payload));
+              if (r.leaving) stop_all();
+            }
+          } catch (const MessageError& e) {
+            throw std::runtime_error(std::string(e.what()) + " from rank " + std::to_string(src));
           }
           std::uint64_t t;
           if (take(&t)) {
-            std::string buf;
-            put_u64(buf, t);
-            send_bytes(buf, src, kTask);
+            send_bytes(TaskMessage{t}.encode(), src);
           } else {
-            send_bytes(std::string(), src, kStop);
+            send_bytes(StopMessage{}.encode(), src);
             --active;
           }
         }

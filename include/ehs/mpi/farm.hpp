@@ -11,10 +11,10 @@
 /// MPI_Iprobe and a short sleep instead of a blocking receive, because Open MPI's blocking
 /// receive spins and would take a core from rank 0's own worker.
 ///
-/// Messages: rank r -> 0: READY (empty) once, then RESULT = [8-byte task][1 byte: 1 = this rank
-/// got a signal and stops][payload]; 0 -> r: TASK
-/// = [8-byte task], or STOP. Payloads are what `work` returns (a tuned-result JSON of ~20-200 kB,
-/// or a block of sweep metrics).
+/// Messages (ehs/mpi/message.hpp): rank r -> 0: Ready once, then a Result per task (the task, a
+/// flag for "this rank got a signal and stops", the payload); 0 -> r: Task, or Stop. Payloads
+/// are what `work` returns, opaque to the farm (a batch job's JobResultMessage, ~20-200 kB, or
+/// a SweepBlockMessage). A message that does not decode ends the run as an MPI error does.
 
 #include <cstddef>
 #include <cstdint>

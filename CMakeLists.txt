@@ -95,17 +95,21 @@ add_library(ehs::mpi_message ALIAS ehs_mpi_message)
 target_link_libraries(ehs_mpi_message PUBLIC ehs::ehs)
 
 # --- CLI: a thin main over the libraries ---
-add_executable(ehstune src/cli/main.cpp src/cli/identify_command.cpp)
+add_executable(ehstune src/cli/main.cpp src/cli/cli_common.cpp src/cli/simulate_command.cpp src/cli/tune_command.cpp
+                       src/cli/report_command.cpp src/cli/export_command.cpp src/cli/batch_command.cpp
+                       src/cli/pareto_command.cpp src/cli/sweep_command.cpp src/cli/dakota_command.cpp
+                       src/cli/identify_command.cpp)
 target_link_libraries(ehstune PRIVATE ehs::identify)
 target_link_libraries(ehstune PRIVATE ehs::tune ehs::batch ehs::sweep CLI11::CLI11)
 target_link_libraries(ehstune PRIVATE ehs::report)  # `ehstune report` / `ehstune export`
 target_link_libraries(ehstune PRIVATE ehs::dakota)  # `ehstune dakota-driver`
-# MPI touches only the executable (main.cpp and the task farm), so switching EHS_WITH_MPI on in
-# an existing build rebuilds two files, and the libraries and tests stay MPI-free.
+# MPI touches only the executable (the CLI and the farms in src/mpi/), so switching EHS_WITH_MPI on
+# in an existing build rebuilds those files, and the libraries and tests stay MPI-free.
 if(EHS_WITH_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; no deprecated C++ bindings
   find_package(MPI 3.0 REQUIRED COMPONENTS CXX)
-  target_sources(ehstune PRIVATE src/mpi/farm.cpp)
+  target_sources(ehstune PRIVATE src/mpi/farm.cpp src/mpi/command.cpp src/mpi/batch_farm.cpp src/mpi/sweep_farm.cpp
+                                 src/mpi/fault_injection.cpp)
   target_link_libraries(ehstune PRIVATE ehs::mpi_message MPI::MPI_CXX)
   target_compile_definitions(ehstune PRIVATE EHS_WITH_MPI=1)
 endif()

@@ -74,8 +74,28 @@ add_library(ehs::sweep ALIAS ehs_sweep)
 target_link_libraries(ehs_sweep PUBLIC ehs::tune)
 
 # --- reports (Markdown/HTML with gnuplot plots) and fuzzylite/MATLAB exports ---
-add_library(ehs_report src/report/report.cpp src/report/document.cpp src/report/gnuplot.cpp src/report/export.cpp src/report/export_c.cpp)
+add_library(ehs_report
+  src/report/report.cpp
+  src/report/report_inputs.cpp
+  src/report/classify.cpp
+  src/report/table1.cpp
+  src/report/sections.cpp
+  src/report/gnuplot_script.cpp
+  src/report/plots/common.cpp
+  src/report/plots/tracking.cpp
+  src/report/plots/error.cpp
+  src/report/plots/control.cpp
+  src/report/plots/phase.cpp
+  src/report/plots/membership.cpp
+  src/report/plots/convergence.cpp
+  src/report/plots/tradeoff.cpp
+  src/report/plots/switching.cpp
+  src/report/document.cpp
+  src/report/gnuplot.cpp
+  src/report/export.cpp
+  src/report/export_c.cpp)
 add_library(ehs::report ALIAS ehs_report)
+target_include_directories(ehs_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/report)  # its private headers
 target_link_libraries(ehs_report PUBLIC ehs::tune)
 
 # --- Dakota analysis driver: parameters/results files, variables and responses mapping ---

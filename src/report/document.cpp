@@ -28,13 +28,6 @@ std::vector<std::string> split_row(const std::string& line) {
   return cells;
 }
 
-/// Markdown table cells must not contain '|' or newlines.
-std::string md_cell(const std::string& s) {
-  std::string r;
-  for (char ch : s) r += (ch == '|') ? std::string("\\|") : (ch == '\n' ? std::string(" ") : std::string(1, ch));
-  return r;
-}
-
 /// HTML for text with `code` spans.
 std::string inline_html(const std::string& s) {
   std::string r;
@@ -140,20 +133,7 @@ std::string Document::markdown() const {
       case Block::Kind::heading: s += std::string(b.level, '#') + " " + b.text + "\n\n"; break;
       case Block::Kind::paragraph: s += b.text + "\n\n"; break;
       case Block::Kind::code: s += "```\n" + b.text + (b.text.ends_with('\n') ? "" : "\n") + "```\n\n"; break;
-      case Block::Kind::table: {
-        s += "|";
-        for (const auto& h : b.header) s += " " + md_cell(h) + " |";
-        s += "\n|";
-        for (std::size_t i = 0; i < b.header.size(); ++i) s += "---|";
-        s += "\n";
-        for (const auto& r : b.rows) {
-          s += "|";
-          for (const auto& c : r) s += " " + md_cell(c) + " |";
-          s += "\n";
-        }
-        s += "\n";
-        break;
-      }
+      case Block::Kind::table: s += ehs::markdown_table(b.header, b.rows) + "\n"; break;
       case Block::Kind::figure:
         s += "![" + b.text + "](" + b.png + ")\n\n";
         s += "*" + b.text + "*" + (b.svg.empty() ? std::string() : " ([SVG](" + b.svg + "))") + "\n\n";

@@ -34,6 +34,7 @@ include(GNUInstallDirs)
 # --- core library: plant, controllers, compensator, simulator, config, evaluator ---
 add_library(ehs
   src/config/config.cpp
+  src/config/presets.cpp
   src/config/json_reader.cpp
   src/config/scenarios.cpp
   src/sim/simulator.cpp

@@ -14,15 +14,6 @@
 
 namespace ehs {
 
-namespace paper {
-std::vector<double> fl_equal_e() { return {-0.12, -0.08, -0.04, 0.0, 0.04, 0.08, 0.12}; }
-std::vector<double> fl_equal_de() { return {-0.03, -0.02, -0.01, 0.0, 0.01, 0.02, 0.03}; }
-std::vector<double> sm_equal_e() { return {-0.005, -0.0033, -0.0016, 0.0, 0.0016, 0.0033, 0.005}; }
-std::vector<double> sm_equal_de() { return {-0.0086, -0.0056, -0.0028, 0.0, 0.0028, 0.0056, 0.0086}; }
-std::vector<double> fl_outputs() { return {-15, -3, -0.75, 0, 0.75, 3, 15}; }
-std::vector<double> sm_outputs() { return {-300, -150, -60, 0, 60, 150, 300}; }
-}  // namespace paper
-
 const char* name_of(ControllerType t) { return t == ControllerType::fl ? "fl" : "sm"; }
 const char* name_of(Switching s) { return s == Switching::sign ? "sign" : "sat"; }
 const char* name_of(RuleBase r) { return r == RuleBase::paired ? "paired" : "grid"; }
@@ -219,9 +210,9 @@ FuzzySpec parse_fuzzy(JsonReader r, ControllerType ctrl) {
   FuzzySpec f;
   f.rules = r.choice("rules", "paired", {"paired", "grid"}) == "paired" ? RuleBase::paired : RuleBase::grid;
   f.tnorm = r.choice("tnorm", "product", {"product", "min"}) == "product" ? TNorm::product : TNorm::min;
-  const bool fl = ctrl == ControllerType::fl;
-  f.centers_e = r.numbers("centers_e", fl ? paper::fl_equal_e() : paper::sm_equal_e());
-  f.centers_de = r.numbers("centers_de", fl ? paper::fl_equal_de() : paper::sm_equal_de());
+  const MfSets defaults = paper::equal_sets(ctrl);
+  f.centers_e = r.numbers("centers_e", defaults.centers_e);
+  f.centers_de = r.numbers("centers_de", defaults.centers_de);
   check_sorted(r, "centers_e", f.centers_e);
   check_sorted(r, "centers_de", f.centers_de);
   const std::size_t ne = f.centers_e.size(), nde = f.centers_de.size();
@@ -230,7 +221,7 @@ FuzzySpec parse_fuzzy(JsonReader r, ControllerType ctrl) {
                              " (expected the same count for paired rules)");
   const auto& out = r.raw("outputs");
   if (out.is_null()) {
-    f.outputs = fl ? paper::fl_outputs() : paper::sm_outputs();
+    f.outputs = defaults.outputs;
     if (f.outputs.size() != ne || (f.rules == RuleBase::grid && ne != nde))
       r.fail("outputs", "missing (expected " + std::to_string(ne) + " rule outputs: the default set has 7)");
   } else if (out.is_array() && !out.empty() && out[0].is_array()) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ehs/config/json_reader.hpp"
+#include "ehs/config/presets.hpp"
 #include "ehs/config/scenarios.hpp"
 #include "ehs/fuzzy/tsk.hpp"
 #include "ehs/sim/simulator.hpp"
@@ -81,16 +82,6 @@ struct Config {
   std::vector<NamedSpec> train;       ///< training scenarios (the nominal config alone by default)
   std::vector<NamedSpec> validation;  ///< held-out scenarios (may be empty)
 };
-
-/// The study's MF sets (docs/MODEL.md §6) and output sets (paper presets).
-namespace paper {
-std::vector<double> fl_equal_e();
-std::vector<double> fl_equal_de();
-std::vector<double> sm_equal_e();
-std::vector<double> sm_equal_de();
-std::vector<double> fl_outputs();
-std::vector<double> sm_outputs();
-}  // namespace paper
 
 /// Parses and validates a config (or a tuned-result JSON, whose "config" member is used).
 Config parse_config(const nlohmann::json& j, const std::string& file);

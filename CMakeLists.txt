@@ -34,8 +34,13 @@ include(GNUInstallDirs)
 # --- core library: plant, controllers, compensator, simulator, config, evaluator ---
 add_library(ehs
   src/config/config.cpp
-  src/config/presets.cpp
+  src/config/json_text.cpp
   src/config/json_reader.cpp
+  src/config/fuzzy_section.cpp
+  src/config/plant_section.cpp
+  src/config/controller_section.cpp
+  src/config/tuning_section.cpp
+  src/config/presets.cpp
   src/config/scenarios.cpp
   src/sim/simulator.cpp
   src/sim/lanes.cpp

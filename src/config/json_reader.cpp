@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ehs/core/format.hpp"
 #include "ehs/io/input_file.hpp"
 
 namespace ehs {
@@ -64,6 +65,8 @@ std::string closest_name(const std::string& key, const std::vector<std::string>&
   }
   return best;
 }
+
+std::string did_you_mean(const std::string& near) { return near.empty() ? std::string() : "; did you mean \"" + near + "\"?"; }
 
 std::string pointer_escape(const std::string& key) {
   std::string out;
@@ -126,12 +129,7 @@ bool JsonReader::has_value(const std::string& key) const {
   return v && !v->is_null();
 }
 
-static std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+static std::string fmt(double v) { return format_g(v, 12); }
 
 static std::string describe(const JsonReader::Range& r) {
   const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
@@ -197,13 +195,16 @@ std::string JsonReader::string(const std::string& key, const std::string& def) {
 }
 
 std::string JsonReader::choice(const std::string& key, const std::string& def, std::initializer_list<const char*> allowed) {
+  return choice(key, def, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+std::string JsonReader::choice(const std::string& key, const std::string& def, const std::vector<std::string>& names) {
   const std::string s = string(key, def);
-  std::vector<std::string> names(allowed.begin(), allowed.end());
   if (std::find(names.begin(), names.end(), s) != names.end()) return s;
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + ("\"" + n + "\"");
   const std::string near = closest_name(s, names);
-  fail(key, "is \"" + clip(s) + "\" (expected one of " + list + ")" + (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
+  fail(key, "is \"" + clip(s) + "\" (expected one of " + list + ")" + did_you_mean(near));
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key, const std::vector<double>& def) {
@@ -248,7 +249,7 @@ void JsonReader::finish() const {
     const std::string near = k.size() > kMaxQuote ? std::string() : closest_name(k, known);
     std::string list;
     for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-    fail(k, "unknown key" + (near.empty() ? std::string() : "; did you mean \"" + near + "\"?") +
+    fail(k, "unknown key" + did_you_mean(near) +
                 " (expected one of: " + list + ")");
   }
 }

@@ -59,7 +59,7 @@ void check_override(const nlohmann::json& ov, const nlohmann::json& base, const 
     const std::string p = path + "/" + pointer_escape(it.key());
     if (!base.is_object() || !base.contains(it.key())) {
       const std::string near = base.is_object() ? closest_name(it.key(), keys_of(base)) : "";
-      fail(file, p, "names no config key" + (near.empty() ? std::string() : "; did you mean \"" + near + "\"?") +
+      fail(file, p, "names no config key" + did_you_mean(near) +
                         " (expected a key of the resolved config)");
     }
     const auto& b = base[it.key()];
@@ -117,7 +117,7 @@ std::vector<Scenario> parse_group(const nlohmann::json& g, const nlohmann::json&
       if (it.key() != "list" && it.key() != "sample" && (it.key().empty() || it.key()[0] != '_')) {
         const std::string near = closest_name(it.key(), {"list", "sample"});
         fail(file, path + "/" + pointer_escape(it.key()),
-             "unknown key" + (near.empty() ? std::string() : "; did you mean \"" + near + "\"?") +
+             "unknown key" + did_you_mean(near) +
                  " (expected \"list\" or \"sample\")");
       }
     if (g.contains("list")) {
@@ -191,12 +191,12 @@ SampleRange parse_sample_range(const std::string& key, const nlohmann::json& val
   const std::string top = rg.pointer.empty() ? "" : ps.substr(1, ps.find('/', 1) - 1);
   if (top != "plant" && top != "trajectory" && top != "simulation") {
     const std::string near = near_key(key, rg.pointer, nlohmann::json{{"plant", 0}, {"trajectory", 0}, {"simulation", 0}});
-    fail_at("cannot vary per scenario" + (near.empty() ? std::string() : "; did you mean \"" + near + "\"?") +
+    fail_at("cannot vary per scenario" + did_you_mean(near) +
             " (expected a plant, trajectory or simulation key)");
   }
   if (!base.contains(rg.pointer) || !base[rg.pointer].is_number()) {
     const std::string near = base.contains(rg.pointer) ? "" : near_key(key, rg.pointer, base);
-    fail_at("names no numeric config key" + (near.empty() ? std::string() : "; did you mean \"" + near + "\"?") +
+    fail_at("names no numeric config key" + did_you_mean(near) +
             " (expected e.g. \"plant.kv\")");
   }
   const auto& b = base[rg.pointer];

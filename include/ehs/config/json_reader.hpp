@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "ehs/core/number_range.hpp"
+
 namespace ehs {
 
 /// A bad input: the message is the whole one-line diagnostic (without the "ehstune: error: ").
@@ -32,12 +34,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b);
 /// Closest candidate within distance 2 (or a case-insensitive match), else "".
 std::string closest_name(const std::string& key, const std::vector<std::string>& candidates);
 
-/// Accepted interval of a number (open or closed ends).
-struct NumberRange {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false, hi_open = false;
-};
+/// `; did you mean "NEAR"?`, or "" when `near` is empty: the one spelling of the hint after an
+/// unknown key or name.
+std::string did_you_mean(const std::string& near);
+
 
 class JsonReader {
  public:
@@ -56,8 +56,8 @@ class JsonReader {
   std::string child_path(const std::string& key) const;
 
   using Range = NumberRange;
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static constexpr Range positive() { return NumberRange::positive(); }
+  static constexpr Range non_negative() { return NumberRange::non_negative(); }
 
   double number(const std::string& key, double def, Range r = {});
   double number_required(const std::string& key, Range r = {});
@@ -65,6 +65,8 @@ class JsonReader {
   bool boolean(const std::string& key, bool def);
   std::string string(const std::string& key, const std::string& def);
   std::string choice(const std::string& key, const std::string& def, std::initializer_list<const char*> allowed);
+  /// One of `allowed`; otherwise "is "x" (expected one of "a", "b"); did you mean ...".
+  std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
   /// A finite number array; empty `def` and missing key gives `def`.
   std::vector<double> numbers(const std::string& key, const std::vector<double>& def);
   /// Sub-object reader (the key must hold an object).

@@ -1,0 +1,76 @@
+#include <cmath>
+#include <sstream>
+
+#include "ehs/config/enum_names.hpp"
+#include "ehs/core/format.hpp"
+#include "ehs/plant/plant_fields.hpp"
+#include "sections.hpp"
+
+namespace ehs {
+
+static SupplyFluctuation parse_supply(JsonReader r) {
+  SupplyFluctuation s;
+  s.profile = read_enum(r, "profile", FluctuationProfile::sine, kFluctuationProfileNames);
+  const std::string p = name_of(s.profile);
+  s.amplitude = r.number("amplitude", 0.12, {-1.0, 1.0, true, true});
+  if (s.profile != FluctuationProfile::constant && s.amplitude < 0)
+    r.fail("amplitude", "is negative (expected a number in [0, 1) for the " + p + " profile)");
+  s.frequency_hz = r.number("frequency_hz", 0.05, JsonReader::non_negative());
+  s.phase = r.number("phase", 0.0);
+  s.hold_s = r.number("hold_s", 1.0, JsonReader::positive());
+  s.seed = r.unsigned_integer("seed", 0);
+  r.finish();
+  return s;
+}
+
+PlantParams parse_plant(JsonReader r) {
+  PlantParams p;
+  const auto pos = JsonReader::positive();
+  auto read_fields = [&](bool optional_terms) {
+    for (const PlantField& f : kPlantFields)
+      if (f.optional_term == optional_terms) p.*f.member = r.number(f.name, p.*f.member, f.range);
+  };
+  read_fields(false);
+  {
+    JsonReader dz = r.object("dead_zone");
+    p.dead_zone.delta_l = dz.number("delta_l", p.dead_zone.delta_l);
+    p.dead_zone.delta_r = dz.number("delta_r", p.dead_zone.delta_r);
+    p.dead_zone.m_l = dz.number("m_l", p.dead_zone.m_l, pos);
+    p.dead_zone.m_r = dz.number("m_r", p.dead_zone.m_r, pos);
+    if (p.dead_zone.delta_l > p.dead_zone.delta_r) {
+      std::ostringstream os;
+      os << "is " << p.dead_zone.delta_l << ", above delta_r = " << p.dead_zone.delta_r << " (expected delta_l <= delta_r)";
+      dz.fail("delta_l", os.str());
+    }
+    dz.finish();
+  }
+  p.supply = parse_supply(r.object("supply_fluctuation"));
+  read_fields(true);  // the optional terms of real rigs (plant.hpp), off by default
+  r.finish();
+  // Each parameter is positive and finite, but together they can still overflow or underflow
+  // (Mt = 1e-320 makes a1 infinite, kv = 1e-320 makes b zero): reject what the model cannot use.
+  const PlantCoefficients c = coefficients(p);
+  const double b0 = c.b_gain * std::sqrt(p.Ps);
+  if (!std::isfinite(c.a0) || !std::isfinite(c.a1) || !std::isfinite(c.a2) || !std::isfinite(c.inv_Ap) ||
+      !std::isfinite(b0) || !(b0 > 0.0)) {
+    r.fail_here("the derived model coefficients are not all finite (a0 = " + format_g(c.a0, 12) + ", a1 = " +
+                format_g(c.a1, 12) + ", a2 = " + format_g(c.a2, 12) + ", b at Ps = " + format_g(b0, 12) +
+                ") (expected physical parameters of sensible magnitude giving finite a0, a1, a2 and b > 0)");
+  }
+  return p;
+}
+
+nlohmann::json plant_json(const PlantParams& p) {
+  nlohmann::json plant;
+  // The optional terms only when used, so the study's configs (and their hashes) stay as they were.
+  for (const PlantField& f : kPlantFields)
+    if (!f.optional_term || writes_optional_terms(p)) plant[f.name] = p.*f.member;
+  plant["dead_zone"] = {{"delta_l", p.dead_zone.delta_l}, {"delta_r", p.dead_zone.delta_r},
+                        {"m_l", p.dead_zone.m_l}, {"m_r", p.dead_zone.m_r}};
+  plant["supply_fluctuation"] = {{"profile", name_of(p.supply.profile)}, {"amplitude", p.supply.amplitude},
+                                 {"frequency_hz", p.supply.frequency_hz}, {"phase", p.supply.phase},
+                                 {"hold_s", p.supply.hold_s}, {"seed", p.supply.seed}};
+  return plant;
+}
+
+}  // namespace ehs

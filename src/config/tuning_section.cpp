@@ -1,0 +1,146 @@
+#include "ehs/config/enum_names.hpp"
+#include "sections.hpp"
+
+namespace ehs {
+
+/// One limit of tuning.constraints: a number > 0, "reference", "start", or {"reference": F} /
+/// {"start": F} with a factor F > 0.
+static ConstraintLimit parse_limit(JsonReader& r, const std::string& key, const char* unit, bool has_reference) {
+  ConstraintLimit l;
+  if (!r.has_value(key)) {
+    r.accept(key);
+    return l;
+  }
+  const std::string expected = std::string("expected a number > 0 in ") + unit +
+                               ", \"reference\", \"start\", or {\"reference\": F} / {\"start\": F} with F > 0";
+  const nlohmann::json& v = r.raw(key);
+  auto basis_of = [&](const std::string& s, const std::string& at) {
+    if (s == "reference") {
+      if (!has_reference)
+        throw ConfigError(r.file() + ": " + at + ": is \"reference\" but the config has no reference section (expected a "
+                          "number, \"start\", or a reference section)");
+      return ConstraintLimit::Basis::reference;
+    }
+    if (s == "start") return ConstraintLimit::Basis::start;
+    throw ConfigError(r.file() + ": " + at + ": is \"" + one_line(s) + "\" (" + expected + ")");
+  };
+  if (v.is_number()) {
+    l.basis = ConstraintLimit::Basis::value;
+    l.value = r.number(key, 0.0, JsonReader::positive());
+  } else if (v.is_string()) {
+    l.basis = basis_of(v.get<std::string>(), r.child_path(key));
+    l.value = 1.0;
+  } else if (v.is_object() && v.size() == 1) {
+    JsonReader o = r.object(key);
+    const std::string b = v.begin().key();
+    l.basis = basis_of(b, r.child_path(key));
+    l.value = o.number(b, 1.0, JsonReader::positive());
+    o.finish();
+  } else {
+    r.fail(key, "is " + json_type_name(v) + " (" + expected + ")");
+  }
+  return l;
+}
+
+static nlohmann::json limit_json(const ConstraintLimit& l) {
+  switch (l.basis) {
+    case ConstraintLimit::Basis::value: return l.value;
+    case ConstraintLimit::Basis::reference: return l.value == 1.0 ? nlohmann::json("reference") : nlohmann::json{{"reference", l.value}};
+    case ConstraintLimit::Basis::start: return l.value == 1.0 ? nlohmann::json("start") : nlohmann::json{{"start", l.value}};
+    case ConstraintLimit::Basis::none: break;
+  }
+  return nullptr;
+}
+
+TuningSpec parse_tuning(JsonReader r, bool has_reference) {
+  TuningSpec t;
+  if (r.has_value("free")) {
+    const auto& fr = r.raw("free");
+    if (!fr.is_array() || fr.empty())
+      r.fail("free", (fr.is_array() ? std::string("is an empty array") : "is " + json_type_name(fr)) +
+                         " (expected a non-empty array of \"centers_e\", \"centers_de\", \"outputs\")");
+    t.free_centers_e = t.free_centers_de = t.free_outputs = false;
+    for (std::size_t i = 0; i < fr.size(); ++i) {
+      const std::string s = fr[i].is_string() ? fr[i].get<std::string>() : std::string();
+      const std::string p = r.child_path("free") + "/" + std::to_string(i);
+      for (std::size_t k = 0; k < i && !s.empty(); ++k)
+        if (fr[k] == fr[i])
+          throw ConfigError(r.file() + ": " + p + ": \"" + s + "\" duplicates element " + std::to_string(k) +
+                            " (expected each group at most once)");
+      if (s == "centers_e") t.free_centers_e = true;
+      else if (s == "centers_de") t.free_centers_de = true;
+      else if (s == "outputs") t.free_outputs = true;
+      else {
+        const std::string near = closest_name(s, {"centers_e", "centers_de", "outputs"});
+        throw ConfigError(r.file() + ": " + p + ": is " + (fr[i].is_string() ? "\"" + s + "\"" : json_type_name(fr[i])) +
+                          " (expected \"centers_e\", \"centers_de\" or \"outputs\")" +
+                          did_you_mean(near));
+      }
+    }
+  } else {
+    r.accept("free");
+  }
+  t.odd = r.choice("symmetry", "odd", {"odd", "free"}) == "odd";
+  {
+    JsonReader b = r.object("bounds");
+    t.max_center_e = b.number("max_center_e", 0.0, JsonReader::non_negative());
+    t.max_center_de = b.number("max_center_de", 0.0, JsonReader::non_negative());
+    t.max_output = b.number("max_output", 0.0, JsonReader::non_negative());
+    t.min_gap_fraction = b.number("min_gap_fraction", 0.002, {0.0, 0.5, true, true});
+    b.finish();
+  }
+  t.order_constraints = r.boolean("order_constraints", false);
+  t.w_chattering = r.number("w_chattering", 0.0, JsonReader::non_negative());
+  t.w_effort = r.number("w_effort", 0.0, JsonReader::non_negative());
+  t.divergence_penalty = r.number("divergence_penalty", 1.0, JsonReader::positive());
+  if (r.has_value("constraints")) {
+    JsonReader k = r.object("constraints");
+    t.chattering_max = parse_limit(k, "chattering_max", "V/s", has_reference);
+    t.effort_max = parse_limit(k, "effort_max", "V^2", has_reference);
+    t.max_abs_e_max = parse_limit(k, "max_abs_e_max", "m", has_reference);
+    k.finish();
+  } else {
+    r.accept("constraints");
+  }
+  {
+    const std::uint64_t k = r.unsigned_integer("replicas", 1);
+    if (k < 1 || k > 64) r.fail("replicas", "is " + std::to_string(k) + " (expected an integer from 1 to 64)");
+    t.replicas = static_cast<int>(k);
+  }
+  {
+    const std::uint64_t n = r.unsigned_integer("continuation", 0);
+    if (n == 1 || n > 100) r.fail("continuation", "is " + std::to_string(n) + " (expected 0 = off, or 2 to 100 levels)");
+    t.continuation = static_cast<int>(n);
+    if (n > 0 && !t.chattering_max.set())
+      r.fail("continuation", "is " + std::to_string(n) + " without a chattering limit (expected /tuning/constraints/chattering_max too)");
+  }
+  t.replica_aggregate = read_enum(r, "replica_aggregate", ReplicaAggregate::median, kReplicaAggregateNames);
+  r.finish();
+  return t;
+}
+
+nlohmann::json tuning_json(const TuningSpec& u) {
+  nlohmann::json free = nlohmann::json::array();
+  if (u.free_centers_e) free.push_back("centers_e");
+  if (u.free_centers_de) free.push_back("centers_de");
+  if (u.free_outputs) free.push_back("outputs");
+  nlohmann::json j = {{"free", free}, {"symmetry", u.odd ? "odd" : "free"},
+                      {"bounds", {{"max_center_e", u.max_center_e}, {"max_center_de", u.max_center_de},
+                                  {"max_output", u.max_output}, {"min_gap_fraction", u.min_gap_fraction}}},
+                      {"order_constraints", u.order_constraints}, {"w_chattering", u.w_chattering},
+                      {"w_effort", u.w_effort}, {"divergence_penalty", u.divergence_penalty}};
+  // Written only when used, so that the configs that leave them out keep their config hash.
+  if (u.has_constraints()) {
+    nlohmann::json k = nlohmann::json::object();
+    if (u.chattering_max.set()) k["chattering_max"] = limit_json(u.chattering_max);
+    if (u.effort_max.set()) k["effort_max"] = limit_json(u.effort_max);
+    if (u.max_abs_e_max.set()) k["max_abs_e_max"] = limit_json(u.max_abs_e_max);
+    j["constraints"] = k;
+  }
+  if (u.replicas != 1) j["replicas"] = u.replicas;
+  if (u.continuation != 0) j["continuation"] = u.continuation;
+  if (u.replica_aggregate != ReplicaAggregate::median) j["replica_aggregate"] = name_of(u.replica_aggregate);
+  return j;
+}
+
+}  // namespace ehs

@@ -21,14 +21,7 @@ constexpr double kFisRangeFactor = 1e9;
 constexpr double kFllMinUnits = 68719476736.0;  // 2^36
 
 /// Shortest text that reads back as the same double.
-std::string num(double v) {
-  std::string s;
-  for (int prec = 1; prec <= 17; ++prec) {
-    s = format_g(v, prec);
-    if (std::strtod(s.c_str(), nullptr) == v) break;
-  }
-  return s;
-}
+std::string num(double v) { return format_shortest(v); }
 
 /// An identifier both formats accept: [A-Za-z0-9_], not starting with a digit.
 std::string ident(const std::string& s) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "ehs/core/format.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
 #include "ehs/tune/tuner.hpp"
@@ -296,12 +297,7 @@ std::size_t width_of(const std::string& s) {
 
 std::string pad(const std::string& s, std::size_t w) { return s + std::string(w > width_of(s) ? w - width_of(s) : 0, ' '); }
 
-std::string num(const nlohmann::json& v) {
-  if (!v.is_number()) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
-  return buf;
-}
+std::string num(const nlohmann::json& v) { return v.is_number() ? format_g(v.get<double>(), 4) : "–"; }
 
 }  // namespace
 

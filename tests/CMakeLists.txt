@@ -3,7 +3,7 @@ include(GoogleTest)
 # Every tests/*_test.cpp is part of the suite.
 file(GLOB EHS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ehs_tests ${EHS_TEST_SOURCES})
-target_link_libraries(ehs_tests PRIVATE ehs::tune ehs::batch ehs::sweep ehs::dakota ehs::identify Ceres::ceres GTest::gtest_main)
+target_link_libraries(ehs_tests PRIVATE ehs::tune ehs::batch ehs::sweep ehs::dakota ehs::identify Ceres::ceres Eigen3::Eigen GTest::gtest_main)  # Eigen: plant_test.cpp
 # fuzzylite (Debian libfuzzylite-dev) loads the exported FLL in export_test.cpp.
 find_library(FUZZYLITE_LIB fuzzylite REQUIRED)
 find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h REQUIRED)

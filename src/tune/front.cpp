@@ -47,7 +47,7 @@ nlohmann::json point_of(const nlohmann::json& d, double level) {
 
 nlohmann::json epsilon_front(const Config& c0, const FrontOptions& o) {
   check_tunable(c0, o.tune.method);
-  if (o.tune.method.rfind("ceres", 0) == 0)
+  if (find_method(o.tune.method)->library == MethodLibrary::ceres)
     throw ConfigError("--method: \"" + o.tune.method + "\" cannot honour the chattering levels of an epsilon front "
                       "(expected an NLopt method, e.g. cobyla)");
   if (o.levels < 2) throw ConfigError("--levels: is " + std::to_string(o.levels) + " (expected an integer >= 2)");
@@ -69,7 +69,7 @@ nlohmann::json epsilon_front(const Config& c0, const FrontOptions& o) {
   const double ch_ref = base.reference ? mean_chattering(ev, &*base.reference) : NAN;
 
   // The unconstrained optimum sets the top level (and is its point).
-  const nlohmann::json top = tune(base, o.tune);
+  const nlohmann::json top = to_json(tune(base, o.tune));
   const double ch_top = top["tuned"]["metrics"]["chattering"].get<double>();
   const std::vector<double> levels = front_levels(ch_none, std::max(ch_top, ch_none), o.levels, ch_ref);
 
@@ -86,7 +86,7 @@ nlohmann::json epsilon_front(const Config& c0, const FrontOptions& o) {
       Config c = base;
       c.fuzzy = from;
       c.tuning.chattering_max = {ConstraintLimit::Basis::value, levels[i]};
-      d = tune(c, o.tune);
+      d = to_json(tune(c, o.tune));
       // The next level starts here (feasible for it); an infeasible level keeps the old start.
       if (d.value("feasible", false)) from = *parse_config(d, c.file).fuzzy;
     }

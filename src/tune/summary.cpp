@@ -3,6 +3,7 @@
 
 #include "ehs/config/config.hpp"
 #include "ehs/core/format.hpp"
+#include "ehs/tune/result.hpp"
 
 namespace ehs {
 
@@ -30,7 +31,7 @@ std::string fresh(const nlohmann::json& j) {
 
 nlohmann::json load_result(const std::string& file) {
   nlohmann::json j = read_json_file(file);
-  if (!j.is_object() || !j.contains("tool") || !j.contains("tuned") || !j["tuned"].contains("metrics"))
+  if (!is_tuned_result(j))
     throw ConfigError(file + ": /: is not an ehstune result (expected the JSON that `ehstune tune` writes)");
   return j;
 }

@@ -10,68 +10,38 @@
 
 #include "ehs/core/format.hpp"
 #include "ehs/core/hash.hpp"
-#include "ehs/optimizers/ceres_adapter.hpp"
+#include "ehs/io/input_file.hpp"  // kMaxThreads
 #include "ehs/optimizers/nlopt_adapter.hpp"
-#include "ehs/plant/plant.hpp"
-#include "ehs/tune/residuals.hpp"
+#include "ehs/tune/ceres_search.hpp"
+#include "ehs/tune/sensitivity.hpp"
 
 namespace ehs {
 
 namespace {
 
-struct CeresMethod {
-  const char* name;
-  const char* summary;
-  bool dogleg;
-  CeresJacobian jac;
-};
-const CeresMethod kCeresMethods[] = {
-    {"ceres-lm", "Ceres Levenberg-Marquardt on the trajectory residuals, autodiff Jacobian through the closed loop", false,
-     CeresJacobian::autodiff},
-    {"ceres-dogleg", "Ceres dogleg trust region on the trajectory residuals, autodiff Jacobian", true,
-     CeresJacobian::autodiff},
-    {"ceres-lm-numeric", "Ceres Levenberg-Marquardt with parallel central-difference Jacobians", false,
-     CeresJacobian::numeric},
-};
-const CeresMethod* find_ceres(const std::string& n) {
-  for (const auto& m : kCeresMethods)
-    if (n == m.name) return &m;
-  return nullptr;
-}
-
-nlohmann::json point_json(const Evaluator& ev, const std::vector<Metrics>& ms, const std::vector<NamedSpec>& names) {
-  nlohmann::json j;
-  const double obj = ev.objective_of(ms);
-  j["objective"] = std::isfinite(obj) ? nlohmann::json(obj) : nlohmann::json(nullptr);
-  j["metrics"] = to_json(mean_metrics(ms.data(), ms.size()));  // mean over the scenarios
-  if (ms.size() > 1) {
-    nlohmann::json per = nlohmann::json::array();
+PointResult point_of(const Evaluator& ev, const std::vector<Metrics>& ms, const std::vector<NamedSpec>& names) {
+  PointResult p;
+  p.objective = ev.objective_of(ms);
+  p.metrics = mean_metrics(ms.data(), ms.size());  // mean over the scenarios
+  if (ms.size() > 1)
     for (std::size_t s = 0; s < ms.size(); ++s)
-      per.push_back({{"name", s < names.size() ? names[s].name : "scenario" + std::to_string(s)}, {"metrics", to_json(ms[s])}});
-    j["scenarios"] = per;
-  }
-  return j;
+      p.scenarios.push_back({s < names.size() ? names[s].name : "scenario" + std::to_string(s), ms[s]});
+  return p;
 }
 
 double improvement(double base, double v) { return base > 0 ? 1.0 - v / base : 0.0; }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-/// median, min, max and the values of one metric over the replicas of an evaluation.
-nlohmann::json spread_json(const std::vector<double>& v) {
-  double lo = INFINITY, hi = -INFINITY;
-  nlohmann::json vals = nlohmann::json::array();
+Spread spread_of(const std::vector<double>& v) {
+  Spread s{aggregate_replicas(v, ReplicaAggregate::median), INFINITY, -INFINITY, v};
   for (double x : v) {
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-    vals.push_back(finite_or_null(x));
+    s.min = std::min(s.min, x);
+    s.max = std::max(s.max, x);
   }
-  return {{"median", finite_or_null(aggregate_replicas(v, ReplicaAggregate::median))},
-          {"min", finite_or_null(lo)}, {"max", finite_or_null(hi)}, {"values", vals}};
+  return s;
 }
 
-/// A point on the fresh perturbations: objective, mse, chattering, effort, max |e| over them.
-nlohmann::json fresh_json(const Evaluation& e) {
+/// A point on perturbed replicas: objective, mse, chattering, effort, max |e| over them.
+PerturbedPoint perturbed_of(const Evaluation& e) {
   std::vector<double> mse, ch, ef, me;
   for (const Metrics& m : e.replica_metrics) {
     mse.push_back(m.diverged ? INFINITY : m.mse);
@@ -79,8 +49,7 @@ nlohmann::json fresh_json(const Evaluation& e) {
     ef.push_back(m.effort);
     me.push_back(m.max_abs_e);
   }
-  return {{"objective", spread_json(e.replica_objectives)}, {"mse", spread_json(mse)}, {"chattering", spread_json(ch)},
-          {"effort", spread_json(ef)}, {"max_abs_e", spread_json(me)}, {"any_diverged", e.any_diverged}};
+  return {spread_of(e.replica_objectives), spread_of(mse), spread_of(ch), spread_of(ef), spread_of(me), e.any_diverged};
 }
 
 }  // namespace
@@ -172,15 +141,6 @@ std::vector<MetricConstraint> resolve_constraints(const Config& c, const Evaluat
   return out;
 }
 
-std::vector<MethodInfo> all_methods() {
-  std::vector<MethodInfo> v;
-  for (const auto& m : nlopt_methods()) v.push_back({m.name, std::string("NLopt ") + m.summary});
-  for (const auto& m : kCeresMethods) v.push_back({m.name, m.summary});
-  return v;
-}
-
-bool is_method(const std::string& name) { return find_nlopt_method(name) || find_ceres(name); }
-
 std::vector<SimSpec> training_scenarios(const Config& c) {
   std::vector<SimSpec> v;
   for (const auto& s : c.train) v.push_back(s.spec);
@@ -213,26 +173,11 @@ std::string config_hash(const Config& c) {
   return buf;
 }
 
-std::vector<std::vector<double>> start_points(const std::vector<double>& x0, const std::vector<double>& lo,
-                                              const std::vector<double>& hi, int starts, std::uint64_t seed) {
-  std::vector<std::vector<double>> pts{x0};
-  for (int k = 1; k < starts; ++k) {
-    std::vector<double> x(x0.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const std::uint64_t z = splitmix64(splitmix64(seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(k))) + i);
-      const double u = static_cast<double>(z >> 11) / 9007199254740992.0;
-      x[i] = lo[i] + u * (hi[i] - lo[i]);
-    }
-    pts.push_back(std::move(x));
-  }
-  return pts;
-}
-
 void check_tunable(const Config& c, const std::string& method) {
   if (!c.fuzzy) throw ConfigError(c.file + ": /fuzzy: missing (expected a fuzzy section to start the tuning from)");
-  const bool ceres = find_ceres(method) != nullptr;
-  if (!ceres && !find_nlopt_method(method))
-    throw ConfigError("--method: \"" + method + "\" is not a method (expected one of `ehstune methods`)");
+  const MethodInfo* m = find_method(method);
+  if (!m) throw ConfigError(unknown_method_message(method));
+  const bool ceres = m->library == MethodLibrary::ceres;
   if (ceres && c.tuning.w_chattering > 0)
     throw ConfigError(c.file + ": /tuning/w_chattering: is not a least-squares term (expected 0 with " + method +
                       "; use an NLopt method to trade chattering)");
@@ -251,6 +196,26 @@ void check_tunable(const Config& c, const std::string& method) {
   (void)par;
 }
 
+bool TuneOptions::is_valid(std::string* error) const {
+  auto bad = [error](std::string what) {
+    if (error) *error = std::move(what);
+    return false;
+  };
+  auto nonneg = [](double v) { return std::isfinite(v) && v >= 0; };
+  if (!is_method(method)) return bad(unknown_method_message(method));
+  if (starts < 1) return bad("--starts: is " + std::to_string(starts) + " (expected an integer >= 1)");
+  if (threads < 0 || threads > kMaxThreads)
+    return bad("--threads: is " + std::to_string(threads) + " (expected 0 for every core, or 1 to " +
+               std::to_string(kMaxThreads) + ")");
+  if (stop.max_evals < 1) return bad("--max-evals: is " + std::to_string(stop.max_evals) + " (expected an integer >= 1)");
+  if (!nonneg(stop.xtol_rel)) return bad("--xtol: is " + format_g(stop.xtol_rel, 6) + " (expected a finite number >= 0)");
+  if (!nonneg(stop.ftol_rel)) return bad("--ftol: is " + format_g(stop.ftol_rel, 6) + " (expected a finite number >= 0)");
+  if (!nonneg(stop.max_time_s))
+    return bad("--max-time: is " + format_g(stop.max_time_s, 6) + " (expected a finite number of seconds >= 0)");
+  if (error) error->clear();
+  return true;
+}
+
 namespace {
 
 /// tuning.continuation = N: the chattering limit L is reached through N-1 constrained searches at
@@ -259,7 +224,7 @@ namespace {
 /// uncompensated loop, feasible at every level), each next one from the previous result. One
 /// constrained search from the start set stays in the basin of the start's switching pattern;
 /// climbing from the smooth loop finds far better compensators (results/deploy/README.md).
-nlohmann::json tune_continuation(const Config& c, const TuneOptions& o) {
+TuneResult tune_continuation(const Config& c, const TuneOptions& o) {
   const int threads = o.threads > 0 ? o.threads : default_threads();
   const auto t0 = std::chrono::steady_clock::now();
   Config base = c;
@@ -274,38 +239,45 @@ nlohmann::json tune_continuation(const Config& c, const TuneOptions& o) {
   FuzzySpec from = *c.fuzzy;
   std::fill(from.outputs.begin(), from.outputs.end(), 0.0);
   const int n = c.tuning.continuation;
-  nlohmann::json steps = nlohmann::json::array();
+  ContinuationSummary cont{n, c0, {}};
   long evals = 0;
-  nlohmann::json doc;
+  TuneResult r;
   for (int i = 1; i < n; ++i) {
     const bool last = i == n - 1;
     Config ci = base;
     if (!last) ci.tuning.chattering_max = {ConstraintLimit::Basis::value, c0 + (limit - c0) * i / (n - 1)};
     TuneOptions oi = o;
     oi.warm_start = from;
-    doc = tune(ci, oi);
-    evals += doc["evaluations"].get<long>();
-    steps.push_back({{"level", last ? limit : c0 + (limit - c0) * i / (n - 1)},
-                     {"mse", doc["tuned"]["metrics"]["mse"]}, {"chattering", doc["tuned"]["metrics"]["chattering"]},
-                     {"feasible", doc["feasible"]}, {"evaluations", doc["evaluations"]}});
-    if (!doc["complete"].get<bool>()) break;
-    if (doc["feasible"].get<bool>()) from = *parse_config(doc, c.file).fuzzy;
+    r = tune(ci, oi);
+    evals += r.evaluations;
+    cont.steps.push_back({last ? limit : c0 + (limit - c0) * i / (n - 1), r.tuned.metrics.mse, r.tuned.metrics.chattering,
+                          r.feasible(), r.evaluations});
+    if (!r.complete) break;
+    if (r.feasible()) from = *parse_config(r.config, c.file).fuzzy;
   }
-  doc["config"]["tuning"]["continuation"] = n;  // the config as given
-  doc["config_hash"] = config_hash(c);
-  doc["continuation"] = {{"levels", n}, {"uncompensated_chattering", c0}, {"steps", steps}};
-  doc["evaluations"] = evals;
-  doc["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return doc;
+  r.config["tuning"]["continuation"] = n;  // the config as given
+  r.config_hash = config_hash(c);
+  r.continuation = cont;
+  r.evaluations = evals;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+/// The constraint limit of the config that `m` was resolved from.
+const ConstraintLimit& limit_of(const TuningSpec& t, const MetricConstraint& m) {
+  return m.metric == MetricConstraint::Metric::chattering ? t.chattering_max
+         : m.metric == MetricConstraint::Metric::effort   ? t.effort_max
+                                                          : t.max_abs_e_max;
 }
 
 }  // namespace
 
-nlohmann::json tune(const Config& c, const TuneOptions& o) {
+TuneResult tune(const Config& c, const TuneOptions& o) {
+  if (std::string why; !o.is_valid(&why)) throw ConfigError(why);
   check_tunable(c, o.method);
   if (c.tuning.continuation > 0 && !o.warm_start) return tune_continuation(c, o);
-  const NloptMethod* nm = find_nlopt_method(o.method);
-  const CeresMethod* cm = find_ceres(o.method);
+  const MethodInfo& method = *find_method(o.method);
+  const CeresMethod* cm = find_ceres_method(o.method);
   const int threads = o.threads > 0 ? o.threads : default_threads();
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -313,11 +285,12 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   const ObjectiveSpec obj = objective_spec(c);
   const std::vector<SimSpec> scenarios = training_scenarios(c);
   const ReplicaSpec rs = replica_spec(c, o.seed);
-  const Evaluator ev(par, scenarios, obj, threads, rs);
+  const auto ev_shared = std::make_shared<const Evaluator>(par, scenarios, obj, threads, rs);
+  const Evaluator& ev = *ev_shared;
   const std::vector<MetricConstraint> mcs = resolve_constraints(c, ev);
   const bool use_constraints = c.tuning.order_constraints || !mcs.empty();
   const auto starts = start_points(o.warm_start ? par.from_spec(*o.warm_start) : par.start(), par.lower(), par.upper(),
-                                   std::max(1, o.starts), o.seed);
+                                   o.starts, o.seed);
 
   // Progress across starts (which may run in parallel): totals under a mutex.
   std::mutex mu;
@@ -334,7 +307,7 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
 
   std::vector<RunResult> runs(starts.size());
   std::vector<std::exception_ptr> errors(starts.size());
-  auto run_start = [&](std::size_t k, const Evaluator& e) {
+  auto run_start = [&](std::size_t k, const std::shared_ptr<const Evaluator>& e) {
     try {
       int last = 0;
       ProgressFn pf = [&](int evals, double best) {
@@ -343,89 +316,37 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
         return combined(d, best);
       };
       const std::uint64_t seed_k = o.seed + static_cast<std::uint64_t>(k);
-      if (nm) {
+      if (!cm) {
         const TuningProblem prob(e, c.tuning.order_constraints, mcs);
         runs[k] = nlopt_minimize(make_any(prob), o.method, starts[k], o.stop, seed_k, use_constraints, pf);
       } else {
-        std::vector<std::shared_ptr<const ScenarioResiduals>> blocks;
-        const double S = static_cast<double>(scenarios.size());
-        for (const auto& s : scenarios) {
-          const std::size_t n = window_samples(s);
-          blocks.push_back(std::make_shared<const ScenarioResiduals>(
-              ScenarioResiduals{s, par, 1.0 / std::sqrt(static_cast<double>(n) * S), n}));
-        }
-        CeresOptions co;
-        co.dogleg = cm->dogleg;
-        co.jacobian = cm->jac;
-        co.threads = e.threads();
-        co.max_iterations = std::max(1, o.stop.max_evals / 10);
-        co.max_time_s = o.stop.max_time_s;
-        if (o.stop.ftol_rel > 0) co.function_tolerance = o.stop.ftol_rel;
-        // Ceres stops as soon as a projected step vanishes at a bound, which on this non-smooth
-        // objective happens early; a fresh solve from where it stopped (trust region reset)
-        // keeps going while it still improves, within the iteration budget.
-        RunResult acc;
-        std::vector<double> x = starts[k];
-        int iterations_left = co.max_iterations;
-        for (int round = 0; round < 50 && iterations_left > 0; ++round) {
-          co.max_iterations = iterations_left;
-          std::string report;
-          RunResult r = ceres_minimize(blocks, par.lower(), par.upper(), x, co, pf, &report);
-          if (std::getenv("EHS_CERES_REPORT")) std::fprintf(stderr, "%s\n", report.c_str());  // diagnostics
-          iterations_left -= std::max(1, r.iterations);
-          for (auto h : r.history) {
-            h.evaluation += acc.evaluations;
-            if (acc.history.empty() || h.best < acc.history.back().best) acc.history.push_back(h);
-          }
-          acc.evaluations += r.evaluations;
-          acc.stop_reason = r.stop_reason;
-          acc.interrupted = r.interrupted;
-          const bool improved = acc.x.empty() || r.f < acc.f * (1.0 - 1e-4);
-          if (acc.x.empty() || r.f < acc.f) {
-            acc.x = r.x;
-            acc.f = r.f;
-          }
-          x = acc.x;
-          if (!improved || r.interrupted) break;
-        }
-        runs[k] = std::move(acc);
+        runs[k] = ceres_search(*cm, scenarios, par, starts[k], o.stop, e->threads(), pf);
         // Re-score with the plain evaluator: the reported objective is the same number for every method.
-        runs[k].f = e.evaluate(runs[k].x).objective;
+        runs[k].f = e->evaluate(runs[k].x).objective;
       }
     } catch (...) {
       errors[k] = std::current_exception();
     }
   };
-  const bool parallel_starts = nm && nm->reentrant && starts.size() > 1 && threads > 1;
+  // Only the NLopt starts run side by side: a Ceres solve parallelizes inside its residuals.
+  const bool parallel_starts =
+      !cm && method.thread_safety != ThreadSafety::none && starts.size() > 1 && threads > 1;
   if (parallel_starts) {
-    const Evaluator serial_ev(par, scenarios, obj, 1, rs);
+    const auto serial_ev = std::make_shared<const Evaluator>(par, scenarios, obj, 1, rs);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(starts.size()); ++k) run_start(k, serial_ev);
   } else {
     for (std::size_t k = 0; k < starts.size(); ++k) {
-      run_start(k, ev);
+      run_start(k, ev_shared);
       if (stop_requested) break;
     }
   }
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
 
-  // Best start (ties: lowest index), fixed order: feasible before infeasible, then the objective
-  // (infeasible ones: the least violation).
-  std::size_t best_k = 0;
-  bool any = false;
-  auto better = [](const RunResult& a, const RunResult& b) {
-    if (a.feasible != b.feasible) return a.feasible;
-    if (!a.feasible && a.max_violation != b.max_violation) return a.max_violation < b.max_violation;
-    return a.f < b.f;
-  };
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    if (runs[k].x.empty()) continue;
-    if (!any || better(runs[k], runs[best_k])) best_k = k;
-    any = true;
-  }
-  if (!any) throw std::runtime_error("the tuning was stopped before any evaluation");
-  const RunResult& best = runs[best_k];
+  const std::optional<std::size_t> best_k = best_run(runs);
+  if (!best_k) throw std::runtime_error("the tuning was stopped before any evaluation");
+  const RunResult& best = runs[*best_k];
 
   const FuzzySpec tuned_spec = par.to_spec(best.x);
   // Replica 0 is the nominal loop: its per-scenario metrics are what evaluate_spec gives.
@@ -439,165 +360,108 @@ nlohmann::json tune(const Config& c, const TuneOptions& o) {
   Config tuned_cfg = c;
   tuned_cfg.fuzzy = tuned_spec;
 
-  nlohmann::json doc;
-  doc["tool"] = {{"name", "ehstune"}, {"version", EHS_VERSION}};
-  doc["complete"] = !stop_requested && !best.interrupted;
-  doc["method"] = o.method;
-  doc["seed"] = o.seed;
-  doc["threads"] = threads;
-  doc["starts"] = static_cast<int>(starts.size());
-  doc["stop_criteria"] = {{"max_evals", o.stop.max_evals}, {"xtol_rel", o.stop.xtol_rel},
-                          {"ftol_rel", o.stop.ftol_rel}, {"max_time_s", o.stop.max_time_s}};
-  doc["config_file"] = c.file;
-  doc["config_hash"] = config_hash(c);
-  doc["config"] = to_json(tuned_cfg);
+  TuneResult r;
+  r.tool_version = EHS_VERSION;
+  r.complete = !stop_requested && !best.interrupted;
+  r.method = o.method;
+  r.seed = o.seed;
+  r.threads = threads;
+  r.starts = static_cast<int>(starts.size());
+  r.stop = o.stop;
+  r.config_file = c.file;
+  r.config_hash = config_hash(c);
+  r.config = to_json(tuned_cfg);
   const auto& tn = c.train;
-  doc["start"] = point_json(ev, m_start, tn);
-  doc["tuned"] = point_json(ev, m_tuned, tn);
-  doc["tuned"]["all_diverged"] = all_diverged;
+  r.start = point_of(ev, m_start, tn);
+  r.start.fuzzy = *c.fuzzy;
+  r.tuned = point_of(ev, m_tuned, tn);
+  r.tuned.all_diverged = all_diverged;
   const double mse_start = mean_metrics(m_start.data(), m_start.size()).mse;
   const double mse_tuned = mean_metrics(m_tuned.data(), m_tuned.size()).mse;
-  doc["tuned"]["improvement_vs_start"] = improvement(mse_start, mse_tuned);
-  const std::vector<Metrics> m_none = ev.evaluate_spec(nullptr);
-  doc["uncompensated"] = point_json(ev, m_none, tn);
-  std::vector<Metrics> m_ref;
+  r.tuned.improvement_vs_start = improvement(mse_start, mse_tuned);
+  r.uncompensated = point_of(ev, ev.evaluate_spec(nullptr), tn);
   Evaluation e_ref;
   if (c.reference) {
     e_ref = ev.evaluate_replicas(&*c.reference);
-    m_ref = e_ref.scenarios;
-    doc["reference"] = point_json(ev, m_ref, tn);
-    doc["reference"]["fuzzy"] = to_json(*c.reference);
-    const double mse_ref = mean_metrics(m_ref.data(), m_ref.size()).mse;
-    doc["tuned"]["ratio_to_reference"] = mse_ref > 0 ? mse_tuned / mse_ref : 0.0;
+    r.reference = point_of(ev, e_ref.scenarios, tn);
+    r.reference->fuzzy = *c.reference;
+    const double mse_ref = mean_metrics(e_ref.scenarios.data(), e_ref.scenarios.size()).mse;
+    r.tuned.ratio_to_reference = mse_ref > 0 ? mse_tuned / mse_ref : 0.0;
   }
-  const bool replicated = rs.kv_relative.size() > 1;
-  if (replicated) {
+  if (rs.kv_relative.size() > 1) {
     // The objective the search minimized (the replicas' aggregate); the nominal one next to it.
-    auto put = [&](const char* key, const Evaluation& e) {
-      doc[key]["objective_nominal"] = doc[key]["objective"];
-      doc[key]["objective"] = finite_or_null(e.objective);
+    auto put = [](PointResult& p, const Evaluation& e) {
+      p.objective_nominal = p.objective;
+      p.objective = e.objective;
     };
-    put("start", e_start);
-    put("tuned", e_tuned);
-    if (c.reference) put("reference", e_ref);
+    put(r.start, e_start);
+    put(r.tuned, e_tuned);
+    if (c.reference) put(*r.reference, e_ref);
   }
-  doc["replicas"] = {{"count", static_cast<int>(rs.kv_relative.size())}, {"aggregate", name_of(rs.aggregate)},
-                     {"kv_relative", rs.kv_relative}, {"tuned", fresh_json(e_tuned)}};
+  r.replicas = ReplicaSummary{static_cast<int>(rs.kv_relative.size()), rs.aggregate, rs.kv_relative,
+                              perturbed_of(e_tuned)};
   // Constraints: value and margin (limit - value) at the start, the tuned point and the reference,
   // measured as the search measured them (mean over the scenarios, aggregate over the replicas).
-  bool feasible = true;
   {
-    constexpr double kTol = 1e-9;  // relative, as the NLopt adapter accepts a point
-    nlohmann::json items = nlohmann::json::array();
+    ConstraintSummary cs;
+    cs.relative_tolerance = 1e-9;  // as the NLopt adapter accepts a point
     auto at = [&](const MetricConstraint& m, const Evaluation& e) {
       const double v = m.value(e, rs.aggregate);
-      return nlohmann::json{{"value", finite_or_null(v)}, {"margin", finite_or_null(m.limit - v)},
-                            {"holds", m.normalized(e, rs.aggregate) <= kTol}};
+      return ConstraintAt{v, m.limit - v, m.normalized(e, rs.aggregate) <= cs.relative_tolerance};
     };
     for (const auto& m : mcs) {
-      nlohmann::json it = {{"name", m.name()}, {"limit", m.limit}, {"start", at(m, e_start)}, {"tuned", at(m, e_tuned)}};
-      if (c.reference) it["reference"] = at(m, e_ref);
-      const ConstraintLimit& l = m.metric == MetricConstraint::Metric::chattering ? c.tuning.chattering_max
-                                 : m.metric == MetricConstraint::Metric::effort   ? c.tuning.effort_max
-                                                                                  : c.tuning.max_abs_e_max;
-      it["basis"] = l.basis == ConstraintLimit::Basis::reference ? "reference"
-                    : l.basis == ConstraintLimit::Basis::start   ? "start"
-                                                                 : "value";
-      it["factor"] = l.basis == ConstraintLimit::Basis::value ? 1.0 : l.value;
-      feasible &= it["tuned"]["holds"].get<bool>();
-      items.push_back(it);
+      const ConstraintLimit& l = limit_of(c.tuning, m);
+      const ConstraintLimit::Basis basis =
+          l.basis == ConstraintLimit::Basis::none ? ConstraintLimit::Basis::value : l.basis;
+      ConstraintItem it{m.name(), m.limit, basis, basis == ConstraintLimit::Basis::value ? 1.0 : l.value,
+                        at(m, e_start), at(m, e_tuned), std::nullopt};
+      if (c.reference) it.reference = at(m, e_ref);
+      cs.feasible &= it.tuned.holds;
+      cs.items.push_back(it);
     }
-    doc["constraints"] = {{"feasible", feasible}, {"relative_tolerance", kTol}, {"items", items}};
-    doc["feasible"] = feasible;
+    r.constraints = cs;
   }
   // Fresh perturbations: the tuned point (and the start and reference) on kv perturbations the
   // search never saw. Their median is the figure to quote for a chaotic loop.
   {
-    const std::vector<double> fresh = fresh_perturbations(kFreshPerturbations, o.seed, rs.kv_relative);
-    const Evaluator fev(par, scenarios, obj, threads, {fresh, rs.aggregate});
-    nlohmann::json f = {{"count", kFreshPerturbations}, {"kv_relative", fresh}};
-    f["tuned"] = fresh_json(fev.evaluate_replicas(&tuned_spec));
-    f["start"] = fresh_json(fev.evaluate_replicas(&*c.fuzzy));
+    FreshPerturbations f;
+    f.count = kFreshPerturbations;
+    f.kv_relative = fresh_perturbations(kFreshPerturbations, o.seed, rs.kv_relative);
+    const Evaluator fev(par, scenarios, obj, threads, {f.kv_relative, rs.aggregate});
+    f.tuned = perturbed_of(fev.evaluate_replicas(&tuned_spec));
+    f.start = perturbed_of(fev.evaluate_replicas(&*c.fuzzy));
+    const double tm = f.tuned.mse.median;
     if (c.reference) {
-      f["reference"] = fresh_json(fev.evaluate_replicas(&*c.reference));
-      const auto& rm = f["reference"]["mse"]["median"];
-      const auto& tm = f["tuned"]["mse"]["median"];
-      if (rm.is_number() && tm.is_number() && rm.get<double>() > 0)
-        f["tuned_ratio_to_reference"] = tm.get<double>() / rm.get<double>();
+      f.reference = perturbed_of(fev.evaluate_replicas(&*c.reference));
+      const double rm = f.reference->mse.median;
+      if (std::isfinite(rm) && std::isfinite(tm) && rm > 0) f.tuned_ratio_to_reference = tm / rm;
     }
-    const auto& tm = f["tuned"]["mse"]["median"];
-    if (tm.is_number() && mse_tuned > 0) f["median_vs_nominal"] = tm.get<double>() / mse_tuned - 1.0;
-    doc["fresh_perturbations"] = f;
+    if (std::isfinite(tm) && mse_tuned > 0) f.median_vs_nominal = tm / mse_tuned - 1.0;
+    r.fresh_perturbations = f;
   }
   // Held-out scenarios: the same points on conditions the search never saw.
   if (!c.validation.empty()) {
     const Evaluator vev(par, validation_scenarios(c), obj, threads);
     const auto& vn = c.validation;
-    nlohmann::json v;
-    v["start"] = point_json(vev, vev.evaluate_spec(&*c.fuzzy), vn);
-    v["tuned"] = point_json(vev, vev.evaluate_spec(&tuned_spec), vn);
-    v["uncompensated"] = point_json(vev, vev.evaluate_spec(nullptr), vn);
-    if (c.reference) v["reference"] = point_json(vev, vev.evaluate_spec(&*c.reference), vn);
+    ValidationSummary v{point_of(vev, vev.evaluate_spec(&*c.fuzzy), vn), point_of(vev, vev.evaluate_spec(&tuned_spec), vn),
+                        point_of(vev, vev.evaluate_spec(nullptr), vn), std::nullopt, 0.0};
+    if (c.reference) v.reference = point_of(vev, vev.evaluate_spec(&*c.reference), vn);
     // Generalization gap: held-out minus training objective of the tuned point.
-    const auto& train_obj = doc["tuned"].contains("objective_nominal") ? doc["tuned"]["objective_nominal"] : doc["tuned"]["objective"];
-    v["generalization_gap"] = v["tuned"]["objective"].get<double>() - train_obj.get<double>();
-    doc["validation"] = v;
+    v.generalization_gap = v.tuned.objective - r.tuned.objective_nominal.value_or(r.tuned.objective);
+    r.validation = v;
   }
-  // Parameters: names, bounds, values.
-  {
-    nlohmann::json p = nlohmann::json::array();
-    const auto names = par.names();
-    for (std::size_t i = 0; i < par.dim(); ++i)
-      p.push_back({{"name", names[i]}, {"lower", par.lower()[i]}, {"upper", par.upper()[i]},
-                   {"start", par.start()[i]}, {"tuned", best.x[i]}});
-    doc["parameters"] = p;
-  }
-  long evals = 0;
-  nlohmann::json per_start = nlohmann::json::array();
+  const auto names = par.names();
+  for (std::size_t i = 0; i < par.dim(); ++i)
+    r.parameters.push_back({names[i], par.lower()[i], par.upper()[i], par.start()[i], best.x[i]});
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    evals += runs[k].evaluations;
-    if (runs[k].x.empty()) continue;
-    per_start.push_back({{"start", k}, {"objective", runs[k].f}, {"evaluations", runs[k].evaluations},
-                         {"stop_reason", runs[k].stop_reason}});
+    r.evaluations += runs[k].evaluations;
+    if (!runs[k].x.empty()) r.per_start.push_back({k, runs[k].f, runs[k].evaluations, runs[k].stop_reason});
   }
-  doc["evaluations"] = evals;
-  doc["per_start"] = per_start;
-  doc["stop_reason"] = best.stop_reason;
-  {
-    nlohmann::json h = nlohmann::json::array();
-    for (const auto& hp : best.history) h.push_back({hp.evaluation, hp.best});
-    doc["history"] = h;  // best-so-far of the winning start: [evaluation, objective]
-  }
-  // Sensitivity: the tuned point under 8 perturbations of kv by up to 1e-9 relative.
-  {
-    std::vector<SimSpec> perturbed;
-    nlohmann::json rel = nlohmann::json::array();
-    for (int i = 0; i < 8; ++i) {
-      const double d = 1e-9 * (static_cast<double>(i) - 3.5) / 3.5;
-      SimSpec s = c.spec;
-      s.plant.kv *= (1.0 + d);
-      s.model = NominalModel(s.plant);
-      perturbed.push_back(s);
-      rel.push_back(d);
-    }
-    const Evaluator pe(par, perturbed, obj, threads);
-    const auto ms = pe.evaluate_spec(&tuned_spec);
-    const TskCompensator<double> tc = tuned_spec.make();
-    const double mse_nominal = simulate_metrics(c.spec, &tc).mse;
-    double lo = INFINITY, hi = -INFINITY;
-    nlohmann::json v = nlohmann::json::array();
-    for (const auto& m : ms) {
-      lo = std::min(lo, m.mse);
-      hi = std::max(hi, m.mse);
-      v.push_back(m.mse);
-    }
-    doc["sensitivity"] = {{"parameter", "kv"}, {"relative_perturbations", rel}, {"mse", v},
-                          {"mse_min", lo}, {"mse_max", hi},
-                          {"mse_nominal", mse_nominal},
-                          {"relative_spread", mse_nominal > 0 ? (hi - lo) / mse_nominal : 0.0}};
-  }
-  doc["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return doc;
+  r.stop_reason = best.stop_reason;
+  r.history = best.history;
+  r.sensitivity = kv_sensitivity(c, par, obj, threads, tuned_spec);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
 }
 
 }  // namespace ehs

@@ -1,11 +1,11 @@
 #pragma once
 /// \file
 /// Tuning: searches the free MF centres and rule outputs of a config's fuzzy section with an
-/// NLopt or Ceres method, from the config's own fuzzy section, and reports the result as the
-/// tuned-result JSON (README "Tuned JSON").
+/// NLopt or Ceres method, from the config's own fuzzy section, and reports the result as a
+/// TuneResult (to_json: the tuned-result JSON, README "Tuned JSON").
 
-#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -15,6 +15,9 @@
 #include "ehs/config/config.hpp"
 #include "ehs/eval/evaluator.hpp"
 #include "ehs/optimizers/problem.hpp"
+#include "ehs/tune/methods.hpp"
+#include "ehs/tune/result.hpp"
+#include "ehs/tune/start_points.hpp"
 
 namespace ehs {
 
@@ -34,11 +37,16 @@ struct MetricConstraint {
 
 /// The tuning objective as a plain value type (satisfies JointProblem). Constraints: the
 /// parameterization's outermost-centre constraints (with `order`), then the metric constraints,
-/// which are required(): every method must honour them.
+/// which are required(): every method must honour them. A problem shares ownership of its
+/// evaluator (immutable, so copies may call it from several threads): it never dangles.
 class TuningProblem {
  public:
+  explicit TuningProblem(std::shared_ptr<const Evaluator> ev, bool order = true,
+                         std::vector<MetricConstraint> metric = {})
+      : ev_(std::move(ev)), order_(order), metric_(std::move(metric)) {}
+  /// Owns a copy of `ev`.
   explicit TuningProblem(const Evaluator& ev, bool order = true, std::vector<MetricConstraint> metric = {})
-      : ev_(&ev), order_(order), metric_(std::move(metric)) {}
+      : TuningProblem(std::make_shared<const Evaluator>(ev), order, std::move(metric)) {}
   std::size_t dim() const { return ev_->parameterization().dim(); }
   std::vector<double> lower() const { return ev_->parameterization().lower(); }
   std::vector<double> upper() const { return ev_->parameterization().upper(); }
@@ -51,17 +59,10 @@ class TuningProblem {
   bool required() const { return !metric_.empty(); }
 
  private:
-  const Evaluator* ev_;
+  std::shared_ptr<const Evaluator> ev_;
   bool order_;
   std::vector<MetricConstraint> metric_;
 };
-
-struct MethodInfo {
-  std::string name, summary;
-};
-/// Every method `--method` accepts, NLopt's and Ceres'.
-std::vector<MethodInfo> all_methods();
-bool is_method(const std::string& name);
 
 struct TuneOptions {
   std::string method = "cobyla";
@@ -74,6 +75,11 @@ struct TuneOptions {
   /// Start the search here instead of at the config's fuzzy section (which still sets the bounds
   /// and is reported as the start). Used by the continuation and the epsilon front.
   std::optional<FuzzySpec> warm_start;
+
+  /// "" and true when the options can run; else false and *error says which one is wrong
+  /// ("--starts: is 0 (expected an integer >= 1)"): a known method, starts >= 1, threads 0
+  /// (every core) to kMaxThreads, max_evals >= 1, tolerances and the time limit finite and >= 0.
+  bool is_valid(std::string* error) const;
 };
 
 /// Training scenarios of a config (the nominal spec alone when it lists none).
@@ -96,9 +102,10 @@ inline constexpr int kFreshPerturbations = 16;
 /// aggregate); the parameterization's bounds. Throws ConfigError.
 void check_tunable(const Config& c, const std::string& method);
 
-/// Runs the tuning and returns the tuned-result document ("complete": false when the progress
-/// callback stopped it). Throws ConfigError for a config that cannot be tuned.
-nlohmann::json tune(const Config& c, const TuneOptions& o);
+/// Runs the tuning (complete = false when the progress callback stopped it). Throws ConfigError
+/// for invalid options (TuneOptions::is_valid) or a config that cannot be tuned, before any work.
+/// `nlohmann::json doc = tune(c, o);` (or to_json) gives the tuned-result document.
+TuneResult tune(const Config& c, const TuneOptions& o);
 
 /// "" for a feasible result (or one without constraints), else what does not hold at the
 /// returned point, e.g. "no feasible point found (chattering_max 10 V/s, the least infeasible
@@ -107,9 +114,5 @@ std::string infeasibility(const nlohmann::json& result);
 
 /// FNV-1a 64 of the resolved config, hex.
 std::string config_hash(const Config& c);
-
-/// Seeded starting points for multi-start: start 0 is x0, start k a uniform draw in the box.
-std::vector<std::vector<double>> start_points(const std::vector<double>& x0, const std::vector<double>& lo,
-                                              const std::vector<double>& hi, int starts, std::uint64_t seed);
 
 }  // namespace ehs

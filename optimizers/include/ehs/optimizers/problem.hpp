@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -53,21 +54,25 @@ struct AnyProblem {
   std::size_t dim() const { return lower.size(); }
 };
 
+/// The erased form owns a copy of `p` (shared by its callbacks), so it never outlives the
+/// problem it calls: a problem made in a scope that has ended is still alive in its AnyProblem.
+/// A call costs what it did by reference: one std::function call and one pointer dereference.
 template <Problem P>
-AnyProblem make_any(const P& p) {
+AnyProblem make_any(P p) {
+  const auto sp = std::make_shared<const P>(std::move(p));
   AnyProblem a;
-  a.lower = p.lower();
-  a.upper = p.upper();
-  a.fitness = [&p](std::span<const double> x) { return static_cast<double>(p.fitness(x)); };
+  a.lower = sp->lower();
+  a.upper = sp->upper();
+  a.fitness = [sp](std::span<const double> x) { return static_cast<double>(sp->fitness(x)); };
   if constexpr (ConstrainedProblem<P>) {
-    a.num_constraints = p.num_constraints();
-    a.constraints = [&p](std::span<const double> x, std::span<double> c) { p.constraints(x, c); };
+    a.num_constraints = sp->num_constraints();
+    a.constraints = [sp](std::span<const double> x, std::span<double> c) { sp->constraints(x, c); };
   }
   if constexpr (JointProblem<P>) {
-    a.fitness_and_constraints = [&p](std::span<const double> x, std::span<double> c) {
-      return static_cast<double>(p.fitness_and_constraints(x, c));
+    a.fitness_and_constraints = [sp](std::span<const double> x, std::span<double> c) {
+      return static_cast<double>(sp->fitness_and_constraints(x, c));
     };
-    a.constraints_required = p.required();
+    a.constraints_required = sp->required();
   }
   return a;
 }

@@ -51,8 +51,8 @@ TEST_P(ConstraintHolds, AtTheReturnedPointByReSimulation) {
   const std::string m = GetParam();
   const ehs::Config c = sm_with({{"constraints", {{"chattering_max", "reference"}}}});
   const ehs::Config plain = sm_with(nlohmann::json::object());
-  const auto d = ehs::tune(c, quick(m, 60));
-  const auto u = ehs::tune(plain, quick(m, 60));
+  const auto d = ehs::to_json(ehs::tune(c, quick(m, 60)));
+  const auto u = ehs::to_json(ehs::tune(plain, quick(m, 60)));
   const double limit = simulated_chattering(c, *c.reference);
   ASSERT_TRUE(d["feasible"].get<bool>()) << m;
   const auto& it = d["constraints"]["items"][0];
@@ -85,7 +85,7 @@ TEST(Constraints, EffortAndMaxErrorLimitsHold) {
   const ehs::Config c = sm_with({{"constraints",
                                   {{"chattering_max", "reference"}, {"effort_max", {{"reference", 1.1}}},
                                    {"max_abs_e_max", {{"start", 1.0}}}}}});
-  const auto d = ehs::tune(c, quick("cobyla", 60));
+  const auto d = ehs::to_json(ehs::tune(c, quick("cobyla", 60)));
   ASSERT_TRUE(d["feasible"].get<bool>());
   const ehs::Metrics m = ehs::run_config(ehs::parse_config(d, "tuned.json"));
   ehs::Config ref = c;
@@ -102,7 +102,7 @@ TEST(Constraints, EffortAndMaxErrorLimitsHold) {
 
 TEST(Constraints, InfeasibleProblemIsFlaggedNotReportedAsSuccess) {
   const ehs::Config c = sm_with({{"constraints", {{"chattering_max", 0.01}}}});  // below anything reachable
-  const auto d = ehs::tune(c, quick("cobyla", 30));
+  const auto d = ehs::to_json(ehs::tune(c, quick("cobyla", 30)));
   EXPECT_FALSE(d["feasible"].get<bool>());
   EXPECT_FALSE(d["constraints"]["items"][0]["tuned"]["holds"].get<bool>());
   EXPECT_LT(d["constraints"]["items"][0]["tuned"]["margin"].get<double>(), 0.0);
@@ -163,7 +163,7 @@ TEST(Constraints, BadLimitsAreOneLineErrors) {
 
 TEST(Constraints, ContinuationClimbsFromTheUncompensatedLoopToTheLimit) {
   const ehs::Config c = sm_with({{"constraints", {{"chattering_max", "reference"}}}, {"continuation", 3}});
-  const auto d = ehs::tune(c, quick("cobyla", 40));
+  const auto d = ehs::to_json(ehs::tune(c, quick("cobyla", 40)));
   const auto& steps = d["continuation"]["steps"];
   ASSERT_EQ(steps.size(), 2u);  // one intermediate level, then the limit
   ehs::Config none = c;

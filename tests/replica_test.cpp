@@ -104,8 +104,8 @@ TEST(Replicas, OneReplicaIsExactlyTheNominalObjective) {
 
 TEST(Replicas, TuneIsBitIdenticalForAnyThreadCount) {
   const ehs::Config c = with_tuning("fl_equal.json", {{"replicas", 8}});
-  const auto a = ehs::tune(c, quick("cobyla", 1, 25));
-  const auto b = ehs::tune(c, quick("cobyla", 2, 25));
+  const auto a = ehs::to_json(ehs::tune(c, quick("cobyla", 1, 25)));
+  const auto b = ehs::to_json(ehs::tune(c, quick("cobyla", 2, 25)));
   EXPECT_EQ(a["config"]["fuzzy"], b["config"]["fuzzy"]);
   EXPECT_EQ(a["tuned"], b["tuned"]);
   EXPECT_EQ(a["history"], b["history"]);
@@ -115,7 +115,7 @@ TEST(Replicas, TuneIsBitIdenticalForAnyThreadCount) {
 
 TEST(Replicas, TunedResultReportsTheReplicaObjectiveAndFreshFigures) {
   const ehs::Config c = with_tuning("fl_equal.json", {{"replicas", 8}});
-  const auto d = ehs::tune(c, quick("cobyla", 2, 20));
+  const auto d = ehs::to_json(ehs::tune(c, quick("cobyla", 2, 20)));
   ASSERT_EQ(d["replicas"]["count"], 8);
   EXPECT_EQ(d["replicas"]["aggregate"], "median");
   // The reported objective is the median the search minimized; the nominal one is next to it.

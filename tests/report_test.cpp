@@ -493,7 +493,7 @@ TEST(ReportOptimised, WeightsScenariosAndConstraintsAreStated) {
   o.threads = 2;
   o.stop.max_evals = 3;
   const std::string f = (dir / "weights.cobyla.json").string();
-  std::ofstream(f) << ehs::tune(c, o).dump(2);
+  std::ofstream(f) << ehs::to_json(ehs::tune(c, o)).dump(2);
   ehs::write_report({f}, (dir / "r").string());
   const std::string md = slurp(dir / "r" / "report.md");
   const auto m = optimised(md, "## weights.cobyla: ");

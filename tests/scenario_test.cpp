@@ -105,7 +105,7 @@ TEST(Scenarios, TuningReportsTrainingAndValidationMetrics) {
   o.method = "cobyla";
   o.threads = 2;
   o.stop.max_evals = 20;
-  const auto d = ehs::tune(c, o);
+  const auto d = ehs::to_json(ehs::tune(c, o));
   ASSERT_TRUE(d.contains("validation"));
   EXPECT_EQ(d["tuned"]["scenarios"].size(), 7u);
   EXPECT_EQ(d["validation"]["tuned"]["metrics"]["mse"], d["validation"]["tuned"]["objective"]);  // one held-out scenario

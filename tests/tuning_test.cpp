@@ -213,8 +213,8 @@ TEST(Tune, OneAndTwoThreadsGiveIdenticalResults) {
   const ehs::Config c = ehs::load_config(paper("sm_sat_equal.json"));
   // cobyla multi-start runs its starts in parallel; neldermead too; sbplx serially.
   for (const char* m : {"cobyla", "sbplx"}) {
-    const auto a = ehs::tune(c, quick(m, 1, 3, 40));
-    const auto b = ehs::tune(c, quick(m, 2, 3, 40));
+    const auto a = ehs::to_json(ehs::tune(c, quick(m, 1, 3, 40)));
+    const auto b = ehs::to_json(ehs::tune(c, quick(m, 2, 3, 40)));
     EXPECT_EQ(a["config"]["fuzzy"], b["config"]["fuzzy"]) << m;
     EXPECT_EQ(a["tuned"]["objective"], b["tuned"]["objective"]) << m;
     EXPECT_EQ(a["evaluations"], b["evaluations"]) << m;
@@ -225,22 +225,22 @@ TEST(Tune, OneAndTwoThreadsGiveIdenticalResults) {
 TEST(Tune, ParallelMultiStartEqualsSerial) {
   // Each start alone (starts=1 from its point) equals the same start inside a parallel run.
   const ehs::Config c = ehs::load_config(paper("fl_equal_grid.json"));
-  const auto par = ehs::tune(c, quick("neldermead", 2, 4, 30));
-  const auto ser = ehs::tune(c, quick("neldermead", 1, 4, 30));
+  const auto par = ehs::to_json(ehs::tune(c, quick("neldermead", 2, 4, 30)));
+  const auto ser = ehs::to_json(ehs::tune(c, quick("neldermead", 1, 4, 30)));
   EXPECT_EQ(par["per_start"], ser["per_start"]);
 }
 
 TEST(Tune, CeresNumericIsThreadCountInvariant) {
   const ehs::Config c = ehs::load_config(paper("sm_sat_equal_grid.json"));
-  const auto a = ehs::tune(c, quick("ceres-lm-numeric", 1, 1, 30));
-  const auto b = ehs::tune(c, quick("ceres-lm-numeric", 2, 1, 30));
+  const auto a = ehs::to_json(ehs::tune(c, quick("ceres-lm-numeric", 1, 1, 30)));
+  const auto b = ehs::to_json(ehs::tune(c, quick("ceres-lm-numeric", 2, 1, 30)));
   EXPECT_EQ(a["config"]["fuzzy"], b["config"]["fuzzy"]);
   EXPECT_EQ(a["tuned"]["objective"], b["tuned"]["objective"]);
 }
 
 TEST(Tune, CobylaBeatsTheHeuristicSetOnTheSmPreset) {
   const ehs::Config c = ehs::load_config(paper("sm_sat_equal.json"));
-  const auto d = ehs::tune(c, quick("cobyla", 2, 1, 400));
+  const auto d = ehs::to_json(ehs::tune(c, quick("cobyla", 2, 1, 400)));
   const double tuned = d["tuned"]["metrics"]["mse"], ref = d["reference"]["metrics"]["mse"];
   EXPECT_LT(tuned, 0.05 * ref);  // issue target: at most 5 % of the heuristic set's MSE
   EXPECT_TRUE(d["complete"].get<bool>());
@@ -254,8 +254,8 @@ TEST(Tune, CobylaBeatsTheHeuristicSetOnTheSmPreset) {
 TEST(Tune, SensitivityTellsARobustValleyFromAChaoticLoop) {
   // With one evaluation the "tuned" point is the start. SM (sat) + grid is well behaved (MODEL.md
   // section 8: 1e-8), FL + paired rules is chaotic (1-8 % under 1e-10 changes of kv).
-  const auto smooth = ehs::tune(ehs::load_config(paper("sm_sat_equal_grid.json")), quick("cobyla", 2, 1, 1));
-  const auto chaotic = ehs::tune(ehs::load_config(paper("fl_equal.json")), quick("cobyla", 2, 1, 1));
+  const auto smooth = ehs::to_json(ehs::tune(ehs::load_config(paper("sm_sat_equal_grid.json")), quick("cobyla", 2, 1, 1)));
+  const auto chaotic = ehs::to_json(ehs::tune(ehs::load_config(paper("fl_equal.json")), quick("cobyla", 2, 1, 1)));
   EXPECT_LT(smooth["sensitivity"]["relative_spread"].get<double>(), 1e-6);
   EXPECT_GT(chaotic["sensitivity"]["relative_spread"].get<double>(), 1e-3);
   for (const auto& d : {smooth, chaotic}) {
@@ -266,9 +266,9 @@ TEST(Tune, SensitivityTellsARobustValleyFromAChaoticLoop) {
 
 TEST(Tune, ChatteringWeightTradesMseForChattering) {
   ehs::Config c = ehs::load_config(paper("sm_sat_equal.json"));
-  const auto plain = ehs::tune(c, quick("cobyla", 2, 1, 300));
+  const auto plain = ehs::to_json(ehs::tune(c, quick("cobyla", 2, 1, 300)));
   c.tuning.w_chattering = 1e-7;  // m^2 per V/s: 100 V/s costs as much as MSE 1e-5
-  const auto weighted = ehs::tune(c, quick("cobyla", 2, 1, 300));
+  const auto weighted = ehs::to_json(ehs::tune(c, quick("cobyla", 2, 1, 300)));
   const double ch0 = plain["tuned"]["metrics"]["chattering"], ch1 = weighted["tuned"]["metrics"]["chattering"];
   const double m0 = plain["tuned"]["metrics"]["mse"], m1 = weighted["tuned"]["metrics"]["mse"];
   EXPECT_LT(ch1, 0.8 * ch0);
@@ -285,7 +285,7 @@ TEST(Tune, ProgressCallbackInterruptsAndFlagsIncomplete) {
   const ehs::Config c = ehs::load_config(paper("sm_sat_equal.json"));
   auto o = quick("cobyla", 1, 1, 500);
   o.progress = [](int evals, double) { return evals < 12; };
-  const auto d = ehs::tune(c, o);
+  const auto d = ehs::to_json(ehs::tune(c, o));
   EXPECT_FALSE(d["complete"].get<bool>());
   EXPECT_EQ(d["evaluations"].get<int>(), 12);
   EXPECT_TRUE(std::isfinite(d["tuned"]["metrics"]["mse"].get<double>()));

@@ -23,8 +23,6 @@ std::string src(const std::string& rel) { return std::string(EHS_SOURCE_DIR) + "
 ehs::TuneOptions quick(const std::string& method, int evals) {
   ehs::TuneOptions o;
   o.method = method;
-  o.threads = 2;
-  o.seed = 3;
   o.stop.max_evals = evals;
   return o;
 }

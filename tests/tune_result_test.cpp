@@ -39,6 +39,7 @@ TEST(TuneResult, RoundTripsEveryCommittedResult) {
     const ehs::TuneResult r = ehs::tune_result_from_json(j, e.path().string());
     EXPECT_EQ(ehs::to_json(r).dump(2), j.dump(2)) << e.path();
     EXPECT_EQ(ehs::to_json(r), j) << e.path();
+    EXPECT_EQ(json(j.get<ehs::TuneResult>()), j) << e.path();  // the nlohmann hooks
     ++n;
   }
   EXPECT_GE(n, 70);  // results/paper, robust, deploy, report

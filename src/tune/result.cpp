@@ -265,6 +265,7 @@ json to_json(const TuneResult& r) {
 }
 
 void to_json(json& j, const TuneResult& r) { j = to_json(r); }
+void from_json(const json& j, TuneResult& r) { r = tune_result_from_json(j); }
 
 TuneResult tune_result_from_json(const json& j, const std::string& file) {
   if (!is_tuned_result(j))

@@ -160,8 +160,10 @@ struct TuneResult {
 nlohmann::json to_json(const TuneResult& r);
 /// Reads a tuned-result document; ConfigError naming `file` when it is not one.
 TuneResult tune_result_from_json(const nlohmann::json& j, const std::string& file = "");
-/// nlohmann's ADL hook: `nlohmann::json j = tune(c, o);` writes the document.
+/// nlohmann's ADL hooks: `nlohmann::json j = tune(c, o);` writes the document,
+/// `j.get<TuneResult>()` reads it (tune_result_from_json without a file name).
 void to_json(nlohmann::json& j, const TuneResult& r);
+void from_json(const nlohmann::json& j, TuneResult& r);
 
 /// THE test for "is this a tuned result?": an object with "tool", "config" and a "tuned" point
 /// with its metrics.

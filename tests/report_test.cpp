@@ -173,7 +173,8 @@ class Report : public ::testing::Test {
     o.method = "cobyla";
     o.threads = 2;
     o.stop.max_evals = 10;
-    const json doc = ehs::tune(c, o);
+    json doc = ehs::tune(c, o);
+    doc["start"].erase("fuzzy");  // as a result written before start.fuzzy: the report recovers the start set
     tuned_file_ = new std::string((*dir_ / "sm_sat_equal.cobyla.json").string());
     std::ofstream(*tuned_file_) << doc.dump(2);
     files_ = new std::vector<std::string>{*tuned_file_, paper("fl.json"), paper("sm_sign.json")};

@@ -60,7 +60,7 @@ add_subdirectory(optimizers)
 
 # --- tuning: the problem, multi-start and the tuned-result document, over the optimizers ---
 add_library(ehs_tune src/tune/tuner.cpp src/tune/methods.cpp src/tune/start_points.cpp src/tune/ceres_search.cpp
-                     src/tune/sensitivity.cpp src/tune/result.cpp src/tune/summary.cpp src/tune/front.cpp)
+                     src/tune/sensitivity.cpp src/tune/result.cpp src/tune/start_set.cpp src/tune/summary.cpp src/tune/front.cpp)
 add_library(ehs::tune ALIAS ehs_tune)
 target_link_libraries(ehs_tune PUBLIC ehs::optimizers)
 

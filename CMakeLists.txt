@@ -50,7 +50,7 @@ add_library(ehs
   src/io/atomic_file.cpp
   src/io/input_file.cpp
   src/eval/evaluator.cpp
-  src/tune/parameterization.cpp
+  src/eval/parameterization.cpp
 )
 add_library(ehs::ehs ALIAS ehs)
 # The lane kernels of x86-64 (src/sim/lane_kernel.cpp): each file compiled for its instruction

@@ -26,6 +26,7 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stac
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # OctaveFis runs an external program (Octave) for ~2 CPU minutes; the sanitizers add nothing there.
 # The two statistical identification tests repeat fits the other Identify tests already run
-# under the sanitizers (190 s and 43 s here, instead of 8 s and 2 s).
+# under the sanitizers (190 s and 43 s here, instead of 8 s and 2 s); the fitted-plant round trip
+# (22 s under ASan) runs identify and tune as processes whose code the other tests cover.
 ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E '^(OctaveFis[.]|Identify[.]StandardErrorsShrinkWithMoreData|Identify[.]EstimatesAreWithinThreeStandardErrorsOfTheTruth)' "$@"
+  -E '^(OctaveFis[.]|Identify[.]StandardErrorsShrinkWithMoreData|Identify[.]EstimatesAreWithinThreeStandardErrorsOfTheTruth|IdentifyCli[.]TraceInFittedConfigOutThenTuneAndCheckOnTheTruePlant)' "$@"

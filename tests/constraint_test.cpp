@@ -11,7 +11,7 @@
 
 #include "cli_util.hpp"
 #include "ehs/config/config.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/tune/tuner.hpp"
 
 namespace {

@@ -21,7 +21,7 @@
 #include "ehs/dakota/driver.hpp"
 #include "ehs/dakota/params.hpp"
 #include "ehs/eval/evaluator.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/tune/tuner.hpp"
 
 namespace {

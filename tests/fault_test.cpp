@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "ehs/config/config.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "cli_util.hpp"
 
 namespace {

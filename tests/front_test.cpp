@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "ehs/config/config.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/tune/front.hpp"
 
 namespace {

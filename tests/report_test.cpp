@@ -17,7 +17,7 @@
 #include "ehs/config/config.hpp"
 #include "ehs/report/document.hpp"
 #include "ehs/report/report.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/tune/summary.hpp"
 #include "ehs/tune/tuner.hpp"
 #include "cli_util.hpp"

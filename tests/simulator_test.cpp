@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ehs/config/config.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/sim/simulator.hpp"
 
 namespace ehs {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cli_util.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/sweep/sweep.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include "ehs/eval/evaluator.hpp"
 #include "ehs/optimizers/ceres_adapter.hpp"
 #include "ehs/sim/lanes.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/tune/residuals.hpp"
 #include "ehs/tune/tuner.hpp"
 

@@ -16,7 +16,7 @@
 
 #include "ehs/config/config.hpp"
 #include "ehs/sim/metrics.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 #include "ehs/tune/summary.hpp"
 
 int main(int argc, char** argv) {

@@ -6,7 +6,7 @@
 #include "batch_text.hpp"
 #include "ehs/eval/evaluator.hpp"
 #include "ehs/io/atomic_file.hpp"
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/eval/parameterization.hpp"
 
 namespace ehs {
 

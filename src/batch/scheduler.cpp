@@ -18,7 +18,7 @@
 #include "ehs/batch/resume.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
-#include "ehs/optimizers/nlopt_adapter.hpp"
+#include "ehs/tune/methods.hpp"
 
 namespace ehs {
 
@@ -27,10 +27,8 @@ using namespace batch_text;
 
 namespace {
 
-bool reentrant(const std::string& method) {
-  const NloptMethod* m = find_nlopt_method(method);
-  return !m || m->reentrant;  // Ceres methods keep all their state in the solve
-}
+/// Jobs of this method may run next to each other (the registry's thread safety).
+bool reentrant(const std::string& method) { return method_thread_safety(method) != ThreadSafety::none; }
 
 }  // namespace
 

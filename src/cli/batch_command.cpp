@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
+#include "ehs/tune/result.hpp"
 
 #ifdef EHS_WITH_MPI
 #include "ehs/mpi/batch_farm.hpp"
@@ -104,7 +105,7 @@ int batch_exit_code(const ehs::Batch& b, const ehs::BatchReport& r) {
   int rc = 0;
   for (std::size_t i = 0; i < r.jobs.size(); ++i) {
     const auto& res = r.jobs[i].result;
-    if (res.is_object() && res.contains("tuned") && res["tuned"].value("all_diverged", false)) {
+    if (ehs::is_tuned_result(res) && res["tuned"].value("all_diverged", false)) {
       std::fprintf(stderr, "ehstune: error: %s: every scenario of the tuned point diverged\n", r.jobs[i].file.c_str());
       rc = 1;
     }

@@ -10,7 +10,7 @@
 #include "ehs/config/config.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
-#include "ehs/sim/run.hpp"
+#include "ehs/config/run_config.hpp"
 
 namespace ehs::cli {
 

@@ -7,12 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "ehs/config/enum_names.hpp"
 #include "ehs/config/config.hpp"
 #include "ehs/eval/evaluator.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
-#include "ehs/sim/run.hpp"
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/config/run_config.hpp"
+#include "ehs/eval/parameterization.hpp"
 #include "ehs/tune/tuner.hpp"
 
 namespace ehs::cli {
@@ -75,7 +76,7 @@ int run_simulate(const SimulateArgs& a) {
         diverged |= ms[i].diverged;
       }
       const char* key = group == &c.train ? "train" : "validation";
-      out[key] = {{"objective", ev.objective_of(ms)}, {"aggregate", c.scenarios.aggregate},
+      out[key] = {{"objective", ev.objective_of(ms)}, {"aggregate", ehs::name_of(c.scenarios.aggregate)},
                   {"mean", ehs::to_json(ehs::mean_metrics(ms.data(), ms.size()))}, {"scenarios", per}};
     }
     std::cout << out.dump() << "\n";

@@ -13,6 +13,7 @@
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
 #include "ehs/report/report.hpp"
+#include "ehs/tune/result.hpp"
 #include "ehs/tune/summary.hpp"
 #include "ehs/tune/tuner.hpp"
 
@@ -54,13 +55,7 @@ CLI::App* add_methods_command(CLI::App& app) { return app.add_subcommand("method
 int run_tune(const TuneArgs& a) {
   if (a.config.empty()) throw ehs::ConfigError("no config given (expected `ehstune [tune] --method M CONFIG.json`)");
   const Config c = ehs::load_config(a.config);
-  if (!ehs::is_method(a.method)) {
-    std::vector<std::string> names;
-    for (const auto& m : ehs::all_methods()) names.push_back(m.name);
-    const std::string near = ehs::closest_name(a.method, names);
-    throw ehs::ConfigError("--method: \"" + a.method + "\" is not a method (expected one of `ehstune methods`)" +
-                           (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
-  }
+  if (!ehs::is_method(a.method)) throw ehs::ConfigError(ehs::unknown_method_message(a.method));
   const std::string out = a.out.empty() ? default_out(a.config, a.method) : a.out;
   if (a.out.empty() && !a.force && std::filesystem::exists(out))
     throw ehs::OutputError(out + ": exists (expected --force to overwrite it, or --out FILE)");
@@ -92,18 +87,11 @@ int run_tune(const TuneArgs& a) {
     }
     return g_signal.load() == 0;
   };
-  const nlohmann::json doc = ehs::tune(c, o);
+  const ehs::TuneResult result = ehs::tune(c, o);
+  const nlohmann::json doc = ehs::to_json(result);
   if (live) std::fprintf(stderr, "\r\033[K");
   ehs::write_file_atomic(out, doc.dump(2) + "\n");
-  if (!a.quiet) {
-    const auto& tm = doc["tuned"]["metrics"];
-    const auto& sm = doc["start"]["metrics"];
-    std::fprintf(stderr, "%s: %s, MSE %.6g -> %.6g (%.2f %% better), chattering %.4g -> %.4g V/s, %ld evaluations, %.2f s -> %s\n",
-                 a.method.c_str(), doc["complete"].get<bool>() ? "done" : "INTERRUPTED", sm["mse"].get<double>(),
-                 tm["mse"].get<double>(), 100.0 * doc["tuned"]["improvement_vs_start"].get<double>(),
-                 sm["chattering"].get<double>(), tm["chattering"].get<double>(), doc["evaluations"].get<long>(),
-                 doc["wall_time_s"].get<double>(), out.c_str());
-  }
+  if (!a.quiet) std::fprintf(stderr, "%s -> %s\n", result.brief_report().c_str(), out.c_str());
   if (const int sig = g_signal.load()) return 128 + sig;
   if (!a.report.empty()) {
     ehs::write_dir_atomic(a.report, "--report", [&](const std::string& dir) { ehs::write_report({out}, dir); });
@@ -114,7 +102,7 @@ int run_tune(const TuneArgs& a) {
                  a.config.c_str(), why.c_str(), out.c_str());
     return 1;
   }
-  if (doc["tuned"]["all_diverged"].get<bool>()) {
+  if (result.tuned.all_diverged.value_or(false)) {
     std::fprintf(stderr, "ehstune: error: %s: every scenario of the tuned point diverged\n", a.config.c_str());
     return 1;
   }

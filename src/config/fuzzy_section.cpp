@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -107,6 +108,20 @@ nlohmann::json to_json(const FuzzySpec& f) {
     j["outputs"] = f.outputs;
   }
   return j;
+}
+
+bool close_vec(const std::vector<double>& a, const std::vector<double>& b, double rel) {
+  if (a.size() != b.size()) return false;
+  double scale = 0;
+  for (double x : b) scale = std::max(scale, std::fabs(x));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::fabs(a[i] - b[i]) > rel * std::max(scale, 1e-300)) return false;
+  return true;
+}
+
+bool same_set(const FuzzySpec& a, const FuzzySpec& b, double rel) {
+  return a.rules == b.rules && a.tnorm == b.tnorm && a.table == b.table && close_vec(a.centers_e, b.centers_e, rel) &&
+         close_vec(a.centers_de, b.centers_de, rel) && close_vec(a.outputs, b.outputs, rel);
 }
 
 }  // namespace ehs

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "ehs/config/enum_names.hpp"
 #include "ehs/config/json_reader.hpp"
 #include "ehs/plant/plant.hpp"
 
@@ -252,7 +253,7 @@ ScenarioSet parse_scenarios(const nlohmann::json& section, const nlohmann::json&
   s.train = parse_group(r.raw("train"), base, file, path + "/train", "train");
   s.validation = parse_group(r.raw("validation"), base, file, path + "/validation", "validation");
   s.include_nominal = r.boolean("include_nominal", true);
-  s.aggregate = r.choice("aggregate", "mean", {"mean", "max", "cvar"});
+  s.aggregate = read_enum(r, "aggregate", Aggregate::mean, kAggregateNames);
   s.cvar_alpha = r.number("cvar_alpha", 0.25, {0.0, 1.0, true, false});
   r.finish();
   return s;

@@ -1,8 +1,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "ehs/sim/run.hpp"
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/config/run_config.hpp"
+#include "ehs/tune/result.hpp"
 #include "ehs/tune/summary.hpp"
 #include "report_inputs.hpp"
 
@@ -16,77 +16,14 @@ Config with_fuzzy(const Config& c, const std::optional<FuzzySpec>& f) {
   return r;
 }
 
-/// The start set of a tuned result (see report.hpp).
+/// The start set of a tuned result (see report.hpp): the stored one, else rebuilt
+/// (TuneResult::start_fuzzy).
 std::optional<FuzzySpec> start_set(const Input& in, std::string& how) {
-  const json& doc = in.doc;
-  if (doc.contains("start") && doc["start"].contains("fuzzy")) {
-    json j = doc["config"];
-    j["fuzzy"] = doc["start"]["fuzzy"];
-    const Config s = parse_config(j, in.file);
-    how = "the result's stored start set";
-    return s.fuzzy;
-  }
-  if (!in.cfg.fuzzy) return std::nullopt;
-  // Rebuild from the recorded start values of the free parameters.
-  std::optional<FuzzySpec> rebuilt;
   try {
-    TuningSpec t = in.cfg.tuning;
-    t.min_gap_fraction = 0;  // bounds only matter to the search; keep every tuned value admissible
-    t.max_center_e = t.max_center_de = 0;
-    t.max_output = 0;
-    double dmax = 0;
-    for (double d : in.cfg.fuzzy->outputs) dmax = std::max(dmax, std::fabs(d));
-    if (!(dmax > 0)) t.max_output = 1;
-    const Parameterization par(*in.cfg.fuzzy, t, in.file);
-    const auto names = par.names();
-    if (doc.contains("parameters") && doc["parameters"].is_array() && doc["parameters"].size() == par.dim()) {
-      std::vector<double> x;
-      bool ok = true;
-      for (std::size_t i = 0; i < par.dim(); ++i) {
-        const json& p = doc["parameters"][i];
-        ok &= p.value("name", "") == names[i] && p.contains("start") && p["start"].is_number();
-        if (ok) x.push_back(p["start"].get<double>());
-      }
-      if (ok) rebuilt = par.to_spec(x);
-    }
+    return tune_result_from_json(in.doc, in.file).start_fuzzy(in.file, &how);
   } catch (const std::exception&) {
-    rebuilt.reset();
+    return std::nullopt;
   }
-  // Prefer the config file the tuning started from, when it still holds that start.
-  if (doc.contains("config_file") && doc["config_file"].is_string()) {
-    const fs::path cf = doc["config_file"].get<std::string>();
-    std::vector<fs::path> cands;
-    if (cf.is_absolute()) {
-      cands.push_back(cf);
-    } else {
-      cands.push_back(cf);
-      for (fs::path d = fs::absolute(in.file).parent_path(); !d.empty(); d = d.parent_path()) {
-        cands.push_back(d / cf);
-        if (d == d.root_path()) break;
-      }
-    }
-    for (const auto& p : cands) {
-      std::error_code ec;
-      if (!fs::is_regular_file(p, ec)) continue;
-      try {
-        const Config c = load_config(p.string());
-        if (!c.fuzzy) continue;
-        if (rebuilt && !same_set(*rebuilt, *c.fuzzy, 1e-9)) continue;
-        if (!rebuilt && !(c.fuzzy->rules == in.cfg.fuzzy->rules &&
-                          c.fuzzy->centers_e.size() == in.cfg.fuzzy->centers_e.size()))
-          continue;
-        how = "its config file `" + doc["config_file"].get<std::string>() + "`";
-        return c.fuzzy;
-      } catch (const std::exception&) {
-        continue;
-      }
-    }
-  }
-  if (rebuilt) {
-    how = "rebuilt from the recorded start parameters";
-    return rebuilt;
-  }
-  return std::nullopt;
 }
 
 double stored_mse(const json& doc, const std::string& key) {
@@ -100,7 +37,7 @@ Input load_input(const std::string& file) {
   Input in;
   in.file = file;
   const json j = read_json_file(file);
-  in.tuned = j.is_object() && j.contains("tool") && j.contains("tuned");
+  in.tuned = is_tuned_result(j);
   if (in.tuned) {
     in.doc = load_result(file);
     in.cfg = parse_config(in.doc, file);

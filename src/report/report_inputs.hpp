@@ -44,8 +44,6 @@ enum class SetKind { none, equal, heuristic, other };
 
 Family family_of(const Config& c);
 const char* family_name(Family f);
-bool close_vec(const std::vector<double>& a, const std::vector<double>& b, double rel = 1e-9);
-bool same_set(const FuzzySpec& a, const FuzzySpec& b, double rel = 1e-9);
 /// The study's sets (docs/MODEL.md §6): equal or heuristic (config/presets.hpp), or another set.
 SetKind classify(const Config& c, const FuzzySpec* f);
 

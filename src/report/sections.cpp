@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ehs/config/enum_names.hpp"
 #include "report_inputs.hpp"
 
 namespace ehs::report {
@@ -42,8 +43,8 @@ void optimisation_section(Document& doc, const Input& in) {
   rows.push_back({"diverged run", "objective = " + fmtg(t.divergence_penalty, 4) +
                                       " m² × (2 - t_div/T), worse than any run that finishes"});
   if (!c.scenarios_json.is_null()) {
-    std::string agg = c.scenarios.aggregate;
-    if (agg == "cvar") agg += " (mean of the worst " + fmtg(c.scenarios.cvar_alpha, 3) + " fraction)";
+    std::string agg = name_of(c.scenarios.aggregate);
+    if (c.scenarios.aggregate == Aggregate::cvar) agg += " (mean of the worst " + fmtg(c.scenarios.cvar_alpha, 3) + " fraction)";
     rows.push_back({"scenarios", std::to_string(c.train.size()) + " training scenario(s), objective aggregated by " +
                                      agg + (c.validation.empty() ? std::string()
                                                                  : "; " + std::to_string(c.validation.size()) +

@@ -4,28 +4,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/eval/parameterization.hpp"
 
 namespace ehs {
 
-namespace {
-
-// As the report compares sets: relative to the largest |value| of b.
-bool close_vec(const std::vector<double>& a, const std::vector<double>& b, double rel) {
-  if (a.size() != b.size()) return false;
-  double scale = 0;
-  for (double x : b) scale = std::max(scale, std::fabs(x));
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::fabs(a[i] - b[i]) > rel * std::max(scale, 1e-300)) return false;
-  return true;
-}
-
-bool same_set(const FuzzySpec& a, const FuzzySpec& b, double rel) {
-  return a.rules == b.rules && a.tnorm == b.tnorm && a.table == b.table && close_vec(a.centers_e, b.centers_e, rel) &&
-         close_vec(a.centers_de, b.centers_de, rel) && close_vec(a.outputs, b.outputs, rel);
-}
-
-}  // namespace
 
 std::optional<FuzzySpec> rebuild_start_set(const TuneResult& r, const std::string& result_file, std::string* how) {
   namespace fs = std::filesystem;

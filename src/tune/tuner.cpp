@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 
+#include "ehs/config/enum_names.hpp"
 #include "ehs/core/format.hpp"
 #include "ehs/core/hash.hpp"
 #include "ehs/io/input_file.hpp"  // kMaxThreads
@@ -159,9 +160,7 @@ ObjectiveSpec objective_spec(const Config& c) {
   obj.w_chattering = c.tuning.w_chattering;
   obj.w_effort = c.tuning.w_effort;
   obj.divergence_penalty = c.tuning.divergence_penalty;
-  obj.aggregate = c.scenarios.aggregate == "max" ? Aggregate::max
-                  : c.scenarios.aggregate == "cvar" ? Aggregate::cvar
-                                                    : Aggregate::mean;
+  obj.aggregate = c.scenarios.aggregate;
   obj.cvar_alpha = c.scenarios.cvar_alpha;
   return obj;
 }
@@ -183,8 +182,8 @@ void check_tunable(const Config& c, const std::string& method) {
                       "; use an NLopt method to trade chattering)");
   if (ceres && c.tuning.w_effort > 0)
     throw ConfigError(c.file + ": /tuning/w_effort: is not supported by " + method + " (expected 0; use an NLopt method)");
-  if (ceres && c.scenarios.aggregate != "mean")
-    throw ConfigError(c.file + ": /scenarios/aggregate: is \"" + c.scenarios.aggregate + "\" (expected \"mean\" with " +
+  if (ceres && c.scenarios.aggregate != Aggregate::mean)
+    throw ConfigError(c.file + ": /scenarios/aggregate: is \"" + name_of(c.scenarios.aggregate) + "\" (expected \"mean\" with " +
                       method + ": least squares minimizes the mean MSE)");
   if (ceres && c.tuning.has_constraints())
     throw ConfigError(c.file + ": /tuning/constraints: are not supported by " + method +

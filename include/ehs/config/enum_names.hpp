@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ehs/config/json_reader.hpp"
+#include "ehs/config/scenarios.hpp"
 #include "ehs/config/tuning_spec.hpp"
 #include "ehs/control/controller.hpp"
 #include "ehs/fuzzy/tsk.hpp"
@@ -29,6 +30,8 @@ inline constexpr EnumName<FluctuationProfile> kFluctuationProfileNames[] = {{Flu
                                                                             {FluctuationProfile::constant, "constant"},
                                                                             {FluctuationProfile::sine, "sine"},
                                                                             {FluctuationProfile::random, "random"}};
+inline constexpr EnumName<Aggregate> kAggregateNames[] = {
+    {Aggregate::mean, "mean"}, {Aggregate::max, "max"}, {Aggregate::cvar, "cvar"}};
 inline constexpr EnumName<ReplicaAggregate> kReplicaAggregateNames[] = {
     {ReplicaAggregate::median, "median"}, {ReplicaAggregate::mean, "mean"}, {ReplicaAggregate::max, "max"}};
 
@@ -57,5 +60,6 @@ inline const char* name_of(RuleBase r) { return name_in(kRuleBaseNames, r); }
 inline const char* name_of(TNorm t) { return name_in(kTNormNames, t); }
 inline const char* name_of(FluctuationProfile p) { return name_in(kFluctuationProfileNames, p); }
 inline const char* name_of(ReplicaAggregate a) { return name_in(kReplicaAggregateNames, a); }
+inline const char* name_of(Aggregate a) { return name_in(kAggregateNames, a); }
 
 }  // namespace ehs

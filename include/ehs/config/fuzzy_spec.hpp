@@ -29,4 +29,9 @@ struct FuzzySpec {
 FuzzySpec parse_fuzzy(JsonReader r, ControllerType ctrl);
 nlohmann::json to_json(const FuzzySpec& f);
 
+/// a == b to `rel` of the largest |value| of b, element by element (sizes must agree).
+bool close_vec(const std::vector<double>& a, const std::vector<double>& b, double rel = 1e-9);
+/// The same rule base, t-norm and table form, and close_vec centres and outputs.
+bool same_set(const FuzzySpec& a, const FuzzySpec& b, double rel = 1e-9);
+
 }  // namespace ehs

@@ -22,6 +22,11 @@
 #include <vector>
 
 namespace ehs {
+/// How per-scenario costs become one objective (scenarios.aggregate).
+enum class Aggregate { mean, max, cvar };
+}  // namespace ehs
+
+namespace ehs {
 
 struct Config;
 class JsonReader;
@@ -34,7 +39,7 @@ struct Scenario {
 struct ScenarioSet {
   std::vector<Scenario> train, validation;
   bool include_nominal = true;
-  std::string aggregate = "mean";
+  Aggregate aggregate = Aggregate::mean;
   double cvar_alpha = 0.25;
   bool empty() const { return train.empty() && validation.empty(); }
 };

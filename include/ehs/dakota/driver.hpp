@@ -6,7 +6,7 @@
 ///
 /// Variables, by descriptor:
 ///  - the free values of the base config's fuzzy section under its `tuning` section
-///    (tune/parameterization.hpp), named as in the tuned JSON's "parameters" with the brackets
+///    (eval/parameterization.hpp), named as in the tuned JSON's "parameters" with the brackets
 ///    turned into a Dakota identifier: "centers_e[4]-[3]" (the increment c_4 - c_3 > 0) is
 ///    `centers_e_4_3`, "outputs[6]" is `outputs_6`, "centers_e[0]" is `centers_e_0`; the bracket
 ///    names are accepted too. Increments keep the centres sorted for every point in the bounds.
@@ -32,7 +32,7 @@
 
 #include "ehs/config/config.hpp"
 #include "ehs/dakota/params.hpp"
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/eval/parameterization.hpp"
 
 namespace ehs::dakota {
 

@@ -16,12 +16,10 @@
 #include <vector>
 
 #include "ehs/config/config.hpp"
+#include "ehs/eval/parameterization.hpp"
 #include "ehs/sim/simulator.hpp"
-#include "ehs/tune/parameterization.hpp"
 
 namespace ehs {
-
-enum class Aggregate { mean, max, cvar };
 
 /// How per-scenario metrics become one objective value.
 struct ObjectiveSpec {

@@ -8,7 +8,7 @@
 
 #include "ehs/optimizers/problem.hpp"
 #include "ehs/sim/simulator.hpp"
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/eval/parameterization.hpp"
 
 namespace ehs {
 

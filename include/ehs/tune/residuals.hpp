@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ehs/sim/simulator.hpp"
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/eval/parameterization.hpp"
 
 namespace ehs {
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Convenience: run a loaded config (with its compensator, if any).
+/// Convenience: run a loaded config (with its compensator, if any). It lives with the config,
+/// which is built on the simulator (sim/ knows nothing of configs).
 
 #include <vector>
 

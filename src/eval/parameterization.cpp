@@ -1,4 +1,4 @@
-#include "ehs/tune/parameterization.hpp"
+#include "ehs/eval/parameterization.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -89,15 +89,19 @@ EHS_INLINE T control_law(const BasicControlCoefficients<S>& c, const std::array<
   const BasicPlantCoefficients<S>& m = c.model;
   const T aX = m.a0 * X[0] + m.a1 * X[1] + m.a2 * X[2];
   const T PL = load_pressure(m, X[0], X[1], X[2]);
-  // feedback linearization
-  const T bracket_fl = aX + xd[3] - c.k2 * dde - c.k1 * de - c.k0 * e;
-  // sliding mode
-  const T s = dde + c.lam2 * de + c.lamsq * e;
-  const T r = s / c.phi;
-  const T sw_sat = select(r > 1.0, T(1.0), select(r < -1.0, T(-1.0), r));
-  const T sw = select(c.sw_sign, T(sign_of(s)), sw_sat);
-  const T bracket_sm = aX + xd[3] - c.lam2 * dde - c.lamsq * de - c.K * sw - d;
-  const T bracket = select(c.sm, bracket_sm, bracket_fl);
+  const T bracket = choose(
+      c.sm,
+      [&]() EHS_LAMBDA {  // sliding mode
+        const T s = dde + c.lam2 * de + c.lamsq * e;
+        const T sw = choose(
+            c.sw_sign, [&]() EHS_LAMBDA { return T(sign_of(s)); },
+            [&]() EHS_LAMBDA {
+              const T r = s / c.phi;
+              return select(r > 1.0, T(1.0), select(r < -1.0, T(-1.0), r));
+            });
+        return T(aX + xd[3] - c.lam2 * dde - c.lamsq * de - c.K * sw - d);
+      },
+      [&]() EHS_LAMBDA { return T(aX + xd[3] - c.k2 * dde - c.k1 * de - c.k0 * e); });  // feedback linearization
   // b_hat(bracket): the sign is the bracket's; Ps_hat - sgn*PL floored at 1e-9*Ps_hat
   T dp = c.Ps - sign_of(bracket) * PL;
   dp = select(dp < c.floor, T(c.floor), dp);

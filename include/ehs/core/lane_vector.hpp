@@ -147,6 +147,17 @@ EHS_INLINE T select(bool m, const T& a, const T& b) {
 EHS_INLINE bool lnot(bool m) { return !m; }
 EHS_INLINE bool any_of(bool m) { return m; }
 
+/// Lazily evaluated select: for one controller only the side taken is computed (`m ? a() :
+/// b()`), for lanes both, then selected per lane.
+template <class M, class A, class B>
+EHS_INLINE auto choose(const M& m, A&& a, B&& b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m ? a() : b();
+  } else {
+    return select(m, a(), b());
+  }
+}
+
 /// sgn() of the value: 1, -1 or 0 (zero and NaN), a double for double and Jet.
 template <class T>
 EHS_INLINE double sign_of(const T& x) {

@@ -87,17 +87,6 @@ ActiveSets<T> active_sets(const Activation<T>& a) {
   return {a.lo, a.count == 2, a.mu_lo, a.mu_hi};
 }
 
-/// Lazily evaluated select: for one controller only the side taken is computed (`m ? a() :
-/// b()`), for lanes both, then selected per lane.
-template <class M, class A, class B>
-EHS_INLINE auto choose(const M& m, A&& a, B&& b) {
-  if constexpr (std::is_same_v<M, bool>) {
-    return m ? a() : b();
-  } else {
-    return select(m, a(), b());
-  }
-}
-
 /// d(e, e') from the active sets of both inputs: the (at most) four rules (lo_e + i, lo_d + j),
 /// i, j in {0, 1}, in that order (i outer), each term added where the rule fires. `paired`
 /// fires only (i, j) with equal indices; `product` picks the t-norm. `D(i, j, fire)` is rule

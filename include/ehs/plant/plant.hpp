@@ -200,8 +200,10 @@ EHS_INLINE T input_gain(const BasicPlantCoefficients<S>& c, const P& ps, const G
   using std::sqrt;
   const T dp = ps - s * PL;
   const auto open = dp > 0.0;
-  const T root = sqrt(select(open, dp, T(0.0)));
-  return select(open, T(c.b_gain * root), T(0.0));
+  // (Lanes compute both sides: the root of max(dp, 0), never of a negative number or NaN.)
+  return choose(
+      open, [&]() EHS_LAMBDA { return T(c.b_gain * sqrt(select(open, dp, T(0.0)))); },
+      [&]() EHS_LAMBDA { return T(0.0); });
 }
 
 /// Plant state X = [x, x', x''].

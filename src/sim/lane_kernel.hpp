@@ -2,7 +2,7 @@
 /// \file
 /// Private to src/sim: the vector part of simulate_lanes(). lanes.cpp resolves a batch
 /// (LaneBatch: each lane's coefficients, tables and compensator), and the kernel of one
-/// instruction set (lane_kernel.inc, compiled in lane_kernel.cpp) runs the closed-loop body of
+/// instruction set (lane_kernel.inc, compiled in lane_kernel_<isa>.cpp) runs the closed-loop body of
 /// sim/closed_loop.hpp on Lanes of all kLaneWidth simulations at once, sample by sample and step
 /// by step like simulate<double>(), so every lane is bit-identical to running it alone.
 ///

@@ -1,6 +1,6 @@
-// The lane kernel of one instruction set, included by lane_kernel.cpp inside a namespace (and
-// a target region) that defines `Isa`: the tag of the Lanes type, with the instruction set's
-// correctly rounded vector square root and lane test (core/lane_vector.hpp). Everything the
+// The lane kernel of one instruction set, included by lane_kernel_<isa>.cpp inside a namespace
+// that defines `Isa`: the tag of the Lanes type, with the instruction set's lanes per register
+// and its correctly rounded vector square root and lane test (core/lane_vector.hpp). Everything the
 // loop computes comes from the closed-loop body (sim/closed_loop.hpp, plant.hpp,
 // controller.hpp, tsk.hpp, metrics.hpp), forced inline and so compiled here for this target;
 // this file only drives it over the samples and steps like simulate<double>() and parks the

@@ -91,7 +91,7 @@ void load_fuzzy(LaneFuzzy& F, int l, const TskCompensator<double>* f) {
   F.all_paired = F.all_paired && paired;
 }
 
-/// Runs lanes [first, first + n) of the caller's arrays as one batch (their plant terms agree).
+/// Runs the first n lanes of the caller's arrays as one batch (their plant terms agree).
 void run_batch(const detail::LaneOps& ops, const SimSpec* const* specs, const TskCompensator<double>* const* fuzzy,
                Metrics* out, int n) {
   detail::LaneBatch b;

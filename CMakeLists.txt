@@ -62,6 +62,14 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/sim/lane_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-psabi")
   set_source_files_properties(src/sim/lane_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
   target_compile_definitions(ehs PRIVATE EHS_LANES_X86)
+  if(EHS_SANITIZE)
+    # ASan takes its slow path (__asan_loadN, ~100x) for every 32- and 64-byte access, and the
+    # suite would run for hours through these kernels. The same kernel code (lane_kernel.inc) is
+    # checked under ASan through the sse2 and generic kernels, which tests/lanes_test.cpp runs;
+    # UBSan stays on here too.
+    set_property(SOURCE src/sim/lane_kernel_avx2.cpp src/sim/lane_kernel_avx512.cpp APPEND PROPERTY COMPILE_OPTIONS
+                 -fno-sanitize=address)
+  endif()
 endif()
 target_include_directories(ehs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -17,7 +17,8 @@ for isa in sse2 avx2 avx512; do
   checked=$((checked + 1))
   # Defined symbols with their type letter; keep code and data (not local ones: t, d, r, b).
   bad=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWVuDRB]$/ { $1 = ""; $2 = ""; print substr($0, 3) }' |
-        grep -v "^ehs::detail::${isa}::" | grep -v "ehs::detail::${isa}::Isa" || true)
+        grep -v "^ehs::detail::${isa}::" | grep -v "ehs::detail::${isa}::Isa" |
+        grep -v '^DW\.ref\.__gxx_personality_v0$' || true)  # the EH personality's data reference, not code
   if [ -n "$bad" ]; then
     echo "lane_kernel_${isa}: symbols outside ehs::detail::${isa}:"
     echo "$bad" | sed 's/^/  /'

@@ -25,5 +25,10 @@ for isa in sse2 avx2 avx512; do
     status=1
   fi
 done
-if [ "$checked" = 0 ]; then echo "no x86-64 lane kernel objects under $build (not an x86-64 build?)"; fi
+# The test is registered on x86-64 only, where the three objects must exist: finding none (a
+# renamed file, a unity build) is a failure, not a pass.
+if [ "$checked" != 3 ]; then
+  echo "found $checked of the 3 x86-64 lane kernel objects (lane_kernel_{sse2,avx2,avx512}.cpp.o) under $build"
+  status=1
+fi
 exit $status

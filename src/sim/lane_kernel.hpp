@@ -47,8 +47,7 @@ struct alignas(64) LaneFuzzy {
 struct LaneBatch {
   int n = 0;
   const SimSpec* spec[kLaneWidth];
-  LoopCoefficients<double> coef[kLaneWidth];
-  bool friction = false, valve = false;       ///< the batch's plant terms (every lane has the same)
+  LoopCoefficients<double> coef[kLaneWidth];  ///< their flags (plant terms) agree across lanes
   const SimTables* tab[kLaneWidth];           ///< fitting tables or null
   const SimTables* shared = nullptr;          ///< the table every lane reads, if one does
   const TskCompensator<double>* scalar_tsk[kLaneWidth];  ///< compensators outside `fuzzy` (else null)

@@ -154,8 +154,8 @@ inline Metrics finish_lane(const BasicMetricSums<G> (&sums)[kGroups], int l, dou
 /// The batch's coefficients as Lanes.
 inline LoopCoefficients<L> lane_coefficients(const LaneBatch& b) {
   LoopCoefficients<L> c;
-  c.plant.friction = b.friction;
-  c.valve = b.valve;
+  c.plant.friction = b.coef[0].plant.friction;  // the batch's plant terms: every lane has the same
+  c.valve = b.coef[0].valve;
   for (int l = 0; l < kLaneWidth; ++l)
     LoopCoefficients<L>::zip_fields(
         [l](auto& dst, const auto& src) {
@@ -178,8 +178,8 @@ void run(const LaneBatch& b, Metrics* out) {
   const LoopCoefficients<L> c = lane_coefficients(b);
   LoopCoefficients<G> cg[kGroups];  // the same, one register group each
   for (int g = 0; g < kGroups; ++g) {
-    cg[g].plant.friction = b.friction;
-    cg[g].valve = b.valve;
+    cg[g].plant.friction = c.plant.friction;
+    cg[g].valve = c.valve;
     LoopCoefficients<G>::zip_fields([g](auto& dst, const auto& src) { dst.r[0] = src.r[g]; }, cg[g], c);
   }
 

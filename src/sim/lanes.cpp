@@ -96,8 +96,6 @@ void run_batch(const detail::LaneOps& ops, const SimSpec* const* specs, const Ts
                Metrics* out, int n) {
   detail::LaneBatch b;
   b.n = n;
-  b.friction = coefficients(specs[0]->plant).friction;
-  b.valve = specs[0]->plant.valve_time_constant_s > 0.0;
   for (int l = 0; l < kMaxLanes; ++l) {
     const SimSpec& sp = *specs[l < n ? l : 0];
     b.spec[l] = &sp;

@@ -53,6 +53,9 @@ add_library(ehs
   src/eval/parameterization.cpp
 )
 add_library(ehs::ehs ALIAS ehs)
+# Each lane kernel is a translation unit of its own: its types carry the file's Isa tag
+# (lane_kernel.inc), which a unity build (-DCMAKE_UNITY_BUILD=ON, scripts/sanitize.sh) would mix.
+set_source_files_properties(src/sim/lane_kernel_generic.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The lane kernels of x86-64 (src/sim/lane_kernel.cpp): each file compiled for its instruction
 # set, chosen at run time; the portable kernel above is built on every target.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
@@ -61,6 +64,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/sim/lane_kernel_generic.cpp src/sim/lane_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
   set_source_files_properties(src/sim/lane_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-psabi")
   set_source_files_properties(src/sim/lane_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
+  # (Source files with their own compile options are never merged by CMAKE_UNITY_BUILD.)
   target_compile_definitions(ehs PRIVATE EHS_LANES_X86)
   if(EHS_SANITIZE)
     # ASan takes its slow path (__asan_loadN, ~100x) for every 32- and 64-byte access, and the

@@ -94,6 +94,7 @@ void BM_LanesFloor(benchmark::State& st, int ops_index) {
     b.coef[l] = loop_coefficients(c.spec);
   }
   b.shared = c.spec.tables.get();
+  detail::resolve_timing(b);
   double t = 0;
   for (auto _ : st) {
     const auto a = clk::now();

@@ -14,7 +14,10 @@ jobs="${EHS_SANITIZE_JOBS:-2}"
 # existing build dir keeps the generator it was configured with.
 gen=()
 if [ ! -f build-asan/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then gen=(-G Ninja); fi
-cmake -S . -B build-asan "${gen[@]}" -DEHS_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEHS_BUILD_BENCH=OFF \
+# A unity build of the libraries (CMake merges up to 8 sources of a target into one translation
+# unit, so the heavy headers, Ceres and nlohmann/json, are parsed once per 8 files); the test
+# files are compiled one by one (tests/CMakeLists.txt).
+cmake -S . -B build-asan "${gen[@]}" -DEHS_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEHS_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build build-asan -j"$jobs"
 

@@ -3,6 +3,9 @@ include(GoogleTest)
 # Every tests/*_test.cpp is part of the suite.
 file(GLOB EHS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ehs_tests ${EHS_TEST_SOURCES})
+# Never in a unity build (scripts/sanitize.sh builds the libraries that way): each test file keeps
+# its own helpers (Cli, TempDir, ...) in an anonymous namespace.
+set_target_properties(ehs_tests PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(ehs_tests PRIVATE ehs::tune ehs::batch ehs::sweep ehs::dakota ehs::identify ehs::mpi_message Ceres::ceres Eigen3::Eigen GTest::gtest_main)  # Eigen: plant_test.cpp
 # fuzzylite (Debian libfuzzylite-dev) loads the exported FLL in export_test.cpp.
 find_library(FUZZYLITE_LIB fuzzylite REQUIRED)

@@ -73,7 +73,7 @@ TEST_F(Cli, DefaultOutputIsNotOverwrittenWithoutForce) {
 TEST_F(Cli, UnknownMethodIsOneLineWithSuggestionAndNoOutput) {
   const CliRun r = run_cli_line("--method cobila sm.json --out x.json", dir_);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "ehstune: error: --method: \"cobila\" is not a method (expected one of `ehstune methods`); did you mean \"cobyla\"?\n");
+  EXPECT_EQ(r.err, "ehstune: error: --method: is \"cobila\" (expected a method of `ehstune methods`); did you mean \"cobyla\"?\n");
   EXPECT_FALSE(fs::exists(dir_ / "x.json"));
 }
 

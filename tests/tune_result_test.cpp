@@ -129,9 +129,9 @@ TEST(TuneOptions, IsValid) {
   };
   check([](auto& o) { o.method = "cobila"; }, ehs::unknown_method_message("cobila"));
   EXPECT_EQ(ehs::unknown_method_message("cobila"),
-            "--method: \"cobila\" is not a method (expected one of `ehstune methods`); did you mean \"cobyla\"?");
+            "--method: is \"cobila\" (expected a method of `ehstune methods`); did you mean \"cobyla\"?");
   EXPECT_EQ(ehs::unknown_method_message("zzzzzzzz"),
-            "--method: \"zzzzzzzz\" is not a method (expected one of `ehstune methods`)");
+            "--method: is \"zzzzzzzz\" (expected a method of `ehstune methods`)");
   check([](auto& o) { o.starts = 0; }, "--starts: is 0 (expected an integer >= 1)");
   check([](auto& o) { o.threads = -1; }, "--threads: is -1 (expected 0 for every core, or 1 to 256)");
   check([](auto& o) { o.threads = 257; }, "--threads: is 257 (expected 0 for every core, or 1 to 256)");

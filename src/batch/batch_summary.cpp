@@ -11,18 +11,6 @@ namespace ehs {
 namespace fs = std::filesystem;
 using namespace batch_text;
 
-namespace {
-
-std::string md_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
-}  // namespace
 
 void write_summary(const Batch& b, BatchReport& rep, const std::string& stem) {
   rep.summary_json = (fs::path(b.out_dir) / (stem + ".json")).string();
@@ -66,20 +54,21 @@ std::string summary_markdown(const Batch& b, const BatchReport& r) {
        std::to_string(r.count(JobStatus::skipped)) + " skipped (up to date), " +
        std::to_string(r.count(JobStatus::interrupted)) + " interrupted, " + std::to_string(r.count(JobStatus::pending)) +
        " not run, " + std::to_string(r.count(JobStatus::failed)) + " failed.\n\n";
-  s += "| job | config | method | seed | starts | status | MSE train (m²) | MSE validation (m²) | objective | "
-       "evaluations | wall time (s) | file |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const nlohmann::json list = summary_json(b, r);
   std::vector<ResultRow> rows;
+  std::vector<std::vector<std::string>> cells;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const auto& e = list[i];
     std::string status = e["status"].get<std::string>();
     if (e.contains("error")) status += ": " + e["error"].get<std::string>();
-    s += "| " + md_escape(e["job"].get<std::string>()) + " | " + md_escape(e["config"].get<std::string>()) + " | " +
-         e["method"].get<std::string>() + " | " + e["seed"].dump() + " | " + e["starts"].dump() + " | " +
-         md_escape(status) + " | " + cell(e["mse"]) + " | " + cell(e["validation_mse"]) + " | " + cell(e["objective"]) +
-         " | " + cell(e["evaluations"]) + " | " + cell(e["wall_time_s"], 3) + " | " + cell(e["file"]) + " |\n";
+    cells.push_back({e["job"].get<std::string>(), e["config"].get<std::string>(), e["method"].get<std::string>(),
+                     e["seed"].dump(), e["starts"].dump(), status, cell(e["mse"]), cell(e["validation_mse"]),
+                     cell(e["objective"]), cell(e["evaluations"]), cell(e["wall_time_s"], 3), cell(e["file"])});
     if (i < r.jobs.size() && r.jobs[i].result.is_object()) rows.push_back({b.jobs[i].name, r.jobs[i].result});
   }
+  s += markdown_table({"job", "config", "method", "seed", "starts", "status", "MSE train (m²)", "MSE validation (m²)",
+                       "objective", "evaluations", "wall time (s)", "file"},
+                      cells);
   if (!rows.empty()) s += "\n## Results\n\n" + results_table(rows);
   return s;
 }

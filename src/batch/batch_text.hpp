@@ -16,18 +16,6 @@ inline std::string g(double v, int prec = 6) { return format_g(v, prec); }
 
 inline std::string dq(const std::string& s) { return "\"" + s + "\""; }
 
-inline std::vector<std::string> method_names() {
-  std::vector<std::string> v;
-  for (const auto& m : all_methods()) v.push_back(m.name);
-  return v;
-}
-
-/// "is "x" (expected a method of `ehstune methods`); did you mean "y"?"
-inline std::string bad_method_what(const std::string& m) {
-  const std::string near = closest_name(m, method_names());
-  return "is " + dq(m) + " (expected a method of `ehstune methods`)" +
-         (near.empty() ? std::string() : "; did you mean " + dq(near) + "?");
-}
 
 inline const nlohmann::json* at(const nlohmann::json& j, const char* pointer) {
   if (!j.is_object()) return nullptr;

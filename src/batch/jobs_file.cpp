@@ -142,7 +142,7 @@ BatchJob make_job_impl(const std::string& config_file, const nlohmann::json& ove
                        std::uint64_t seed, int starts, const StopCriteria& stop, const std::string& name,
                        const std::string& where, ConfigCache* cache) {
   try {
-    if (!is_method(method)) throw ConfigError("--method: " + bad_method_what(method));
+    if (!is_method(method)) throw ConfigError(unknown_method_message(method));
     BatchJob j;
     j.name = name;
     j.config_file = config_file;
@@ -211,7 +211,7 @@ Batch parse_batch(const nlohmann::json& j, const std::string& file) {
       Pending pe;
       pe.config = config_paths(cfg, base, file + ": " + p + "/config").front();
       pe.method = jr.string("method", "cobyla");
-      if (!is_method(pe.method)) jr.fail("method", bad_method_what(pe.method));
+      if (!is_method(pe.method)) jr.fail("method", unknown_method_message(pe.method, ""));
       pe.seed = jr.unsigned_integer("seed", 0);
       pe.s = read_settings(jr, top);
       pe.name = jr.string("name", "");
@@ -259,7 +259,7 @@ Batch parse_batch(const nlohmann::json& j, const std::string& file) {
       for (const auto& f : config_paths(entry, base, file + ": " + p)) configs.push_back({f, file + ": " + p});
     std::vector<std::string> methods;
     for (const auto& [m, p] : strings("methods")) {
-      if (!is_method(m)) throw ConfigError(file + ": " + p + ": " + bad_method_what(m));
+      if (!is_method(m)) throw ConfigError(unknown_method_message(m, file + ": " + p));
       methods.push_back(m);
     }
     std::vector<std::uint64_t> seeds;

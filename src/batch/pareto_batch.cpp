@@ -46,7 +46,7 @@ double w_max_of(const Config& c, const Metrics& m) {
 double default_w_max(const Config& c, int threads) { return w_max_of(c, start_metrics(c, threads)); }
 
 ParetoPlan plan_pareto(const std::string& config_file, const ParetoOptions& o) {
-  if (!is_method(o.method)) throw ConfigError("--method: " + bad_method_what(o.method));
+  if (!is_method(o.method)) throw ConfigError(unknown_method_message(o.method));
   if (o.weights < 2) throw ConfigError("--weights: is " + std::to_string(o.weights) + " (expected an integer >= 2)");
   if (!(o.w_max >= 0) || !std::isfinite(o.w_max))
     throw ConfigError("--w-max: is " + g(o.w_max) + " (expected a finite number > 0, or 0 for the default)");
@@ -136,13 +136,13 @@ std::string pareto_markdown(const nlohmann::json& pj) {
                   " weights w of the chattering term (w_max " + cell(pj["w_max"]) + "; start point: MSE " +
                   cell(pj["start"]["mse"]) + " m², chattering " + cell(pj["start"]["chattering"]) +
                   " V/s). On the front: not dominated in (MSE, chattering).\n\n";
-  s += "| w (m² per V/s) | MSE (m²) | chattering (V/s) | effort (V²) | objective | on front | complete | file |\n"
-       "|---|---|---|---|---|---|---|---|\n";
-  for (const auto& pt : pj["points"]) {
-    s += "| " + cell(pt["w"], 4) + " | " + cell(pt["mse"]) + " | " + cell(pt["chattering"]) + " | " +
-         cell(pt["effort"]) + " | " + cell(pt["objective"]) + " | " + (pt["on_front"].get<bool>() ? "yes" : "") + " | " +
-         (pt["complete"].get<bool>() ? "yes" : "no") + " | " + cell(pt["file"]) + " |\n";
-  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& pt : pj["points"])
+    rows.push_back({cell(pt["w"], 4), cell(pt["mse"]), cell(pt["chattering"]), cell(pt["effort"]), cell(pt["objective"]),
+                    pt["on_front"].get<bool>() ? "yes" : "", pt["complete"].get<bool>() ? "yes" : "no", cell(pt["file"])});
+  s += markdown_table({"w (m² per V/s)", "MSE (m²)", "chattering (V/s)", "effort (V²)", "objective", "on front",
+                       "complete", "file"},
+                      rows);
   return s;
 }
 

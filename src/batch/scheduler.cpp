@@ -33,13 +33,10 @@ bool reentrant(const std::string& method) { return method_thread_safety(method) 
 }  // namespace
 
 void check_out_dir(const std::string& dir) {
+  check_output_dir(dir, "out_dir");  // the one check of an output folder (io/input_file.hpp)
   std::error_code ec;
   fs::create_directories(dir, ec);
-  std::string tmpl = (fs::path(dir) / ".ehstune-probe.XXXXXX").string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw OutputError(dir + ": cannot be written: " + std::strerror(errno));
-  ::close(fd);
-  ::unlink(tmpl.c_str());
+  if (ec) throw OutputError(clip(dir) + ": cannot be written: " + ec.message());
 }
 
 void check_batch_outputs(const Batch& b, const std::string& stem, const std::string& option) {

@@ -16,12 +16,6 @@ namespace ehs::cli {
 
 using ehs::Config;
 
-std::string fmt_g(double v, int prec) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-  return buf;
-}
-
 CLI::Validator whole_in(std::int64_t lo, std::uint64_t hi) {
   const std::string want = "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
   return CLI::Validator(
@@ -82,7 +76,7 @@ void check_trace_length(const std::string& file, const std::string& what) {
   const std::size_t rows = c.spec.last_sample() + 1;
   const bool is_result = doc.is_object() && doc.contains("config") && doc.contains("tool");
   if (rows > ehs::kMaxTraceRows)
-    throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/simulation/horizon_s: is " + fmt_g(c.spec.sim.horizon_s, 12) +
+    throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/simulation/horizon_s: is " + ehs::format_g(c.spec.sim.horizon_s, 12) +
                            " s, so " + what + " would hold " + std::to_string(rows) + " rows, over the limit of " +
                            std::to_string(ehs::kMaxTraceRows) + " (expected a shorter horizon_s)");
 }

@@ -12,6 +12,8 @@
 #include <memory>
 #include <string>
 
+#include "ehs/core/format.hpp"
+
 #ifdef EHS_WITH_MPI
 #include "ehs/mpi/command.hpp"
 #include "ehs/mpi/farm.hpp"
@@ -19,8 +21,6 @@
 
 namespace ehs::cli {
 
-/// printf's %.*g.
-std::string fmt_g(double v, int prec = 6);
 
 // --- option checks: one-line messages "--flag: is X (expected ...)" (CLI11 prefixes the flag) ---
 

@@ -87,7 +87,7 @@ int run_simulate(const SimulateArgs& a) {
     ehs::check_output_file(trace_file, "--trace");
     const std::size_t rows = c.spec.last_sample() + 1;
     if (rows > ehs::kMaxTraceRows)
-      throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/simulation/horizon_s: is " + fmt_g(c.spec.sim.horizon_s, 12) +
+      throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/simulation/horizon_s: is " + ehs::format_g(c.spec.sim.horizon_s, 12) +
                              " s, so --trace would write " + std::to_string(rows) + " rows, over the limit of " +
                              std::to_string(ehs::kMaxTraceRows) + " (expected a shorter horizon_s, or no --trace)");
     std::vector<ehs::TraceRow> trace;
@@ -105,8 +105,7 @@ int run_table(const TableArgs& a) {
   std::vector<Config> configs;
   for (const auto& f : files) configs.push_back(ehs::load_config(f));  // validate all first
   std::map<std::string, double> group_base;
-  std::cout << "| row | controller | MSE (m²) | improvement | std of x (m) | chattering (V/s) | effort (V²) |\n"
-            << "|---|---|---|---|---|---|---|\n";
+  std::vector<std::vector<std::string>> rows;
   int rc = 0;
   for (const auto& c : configs) {
     const ehs::Metrics m = ehs::run_config(c);
@@ -119,16 +118,17 @@ int run_table(const TableArgs& a) {
     if (auto it = group_base.find(group); it == group_base.end()) {
       group_base[group] = m.mse;
     } else if (it->second > 0) {
-      impr = fmt_g(100.0 * (1.0 - m.mse / it->second), 4) + " %";
+      impr = ehs::format_g(100.0 * (1.0 - m.mse / it->second), 4) + " %";
     }
-    std::string mse = fmt_g(m.mse, 5);
+    std::string mse = ehs::format_g(m.mse, 5);
     if (m.diverged) {
-      mse += " (diverged at " + fmt_g(m.diverged_at_s, 4) + " s)";
+      mse += " (diverged at " + ehs::format_g(m.diverged_at_s, 4) + " s)";
       rc = 1;
     }
-    std::cout << "| " << row_label(c) << " | " << ctrl << " | " << mse << " | " << impr << " | " << fmt_g(m.std_x, 4)
-              << " | " << fmt_g(m.chattering, 4) << " | " << fmt_g(m.effort, 4) << " |\n";
+    rows.push_back({row_label(c), ctrl, mse, impr, format_g(m.std_x, 4), format_g(m.chattering, 4), format_g(m.effort, 4)});
   }
+  std::cout << ehs::markdown_table(
+      {"row", "controller", "MSE (m²)", "improvement", "std of x (m)", "chattering (V/s)", "effort (V²)"}, rows);
   return rc;
 }
 

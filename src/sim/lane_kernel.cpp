@@ -10,7 +10,7 @@ namespace ehs::detail {
 
 #define EHS_LANE_KERNEL(isa) \
   namespace isa {            \
-  void run(const LaneBatch& b, Metrics* out);  \
+  void run(const LaneBatch& b, LaneSums* out);  \
   double plant_steps(const LaneBatch& b, std::size_t steps, double v); \
   }
 EHS_LANE_KERNEL(generic)

@@ -53,18 +53,46 @@ struct LaneBatch {
   const TskCompensator<double>* scalar_tsk[kLaneWidth];  ///< compensators outside `fuzzy` (else null)
   bool any_scalar_tsk = false;
   LaneFuzzy fuzzy;
+  // Set by resolve_timing() (lanes.cpp) from lane 0 and the tables, so that the kernels call no
+  // baseline inline function (SimSpec's members, in_window, the std::vector/std::array
+  // accessors, the metrics' constructors): at -O0 such a function is emitted out of line in
+  // every file that calls it, the AVX files' copy with AVX code, and the linker may keep that
+  // copy for every caller (scripts/check-lane-symbols.sh).
+  double tc = 0.0, dt = 0.0;  ///< controller period, plant step
+  double t_window = 0.0;      ///< samples at t >= t_window are in the metrics window (in_window)
+  int m = 0;                  ///< plant steps per controller sample
+  std::size_t K = 0;          ///< the last sample
+  const double* xd_shared = nullptr;    ///< `shared`'s reference rows, 4 doubles per sample
+  const double* ps_shared = nullptr;    ///< `shared`'s supply pressures (MODEL.md stage times)
+  const double* tab_xd[kLaneWidth]{};   ///< the same per lane (null: computed by lane_reference)
+  const double* tab_ps[kLaneWidth]{};
+};
+
+/// Fills b's timing and raw table rows from b.spec[0], b.tab and b.shared.
+void resolve_timing(LaneBatch& b);
+
+/// What the kernel hands back for one lane: its metric sums (the window counters and the
+/// fields of BasicMetricSums in its zip_fields order) and how it ended; lanes.cpp finishes the
+/// metrics with MetricsAccumulator (baseline code).
+inline constexpr int kMetricSumFields = 9;
+struct LaneSums {
+  std::size_t n;
+  double t_first, t_last;
+  double field[kMetricSumFields];
+  bool diverged;
+  double diverged_at_s;
 };
 
 /// Scalar helpers the kernels call out of line (compiled for the baseline target in lanes.cpp,
 /// so no instruction-set region instantiates them).
 double lane_tsk(const TskCompensator<double>& f, double e, double de);
 double lane_supply_pressure(const SimSpec& s, double t);
-std::array<double, 4> lane_reference(const SimSpec& s, double t);
+void lane_reference(const SimSpec& s, double t, double* row);  ///< row[0..3] = x_d, its derivatives
 
 /// The kernel of one instruction set.
 struct LaneOps {
   const char* name;
-  void (*run)(const LaneBatch& b, Metrics* out);
+  void (*run)(const LaneBatch& b, LaneSums* out);
   /// The lane floor (benchmarks): `steps` plant steps of every lane from rest with v held,
   /// supply from b.shared; returns the sum of the final positions.
   double (*plant_steps)(const LaneBatch& b, std::size_t steps, double v);

@@ -139,16 +139,16 @@ struct Window {
   double t_first, t_last;
 };
 
-/// Lane l of the sums (kept per register group), finished with the window's counters w.
-inline Metrics finish_lane(const BasicMetricSums<G> (&sums)[kGroups], int l, double tc, const Window& w) {
-  const BasicMetricSums<G>& s = sums[l / Isa::kWidth];
+/// Lane l of the sums (kept per register group), with the window's counters w.
+inline void finish_lane(const BasicMetricSums<G> (&sums)[kGroups], int l, const Window& w, LaneSums& out) {
   const int k = l % Isa::kWidth;
-  MetricsAccumulator::Sums one;
-  one.n = w.n;
-  one.t_first = w.t_first;
-  one.t_last = w.t_last;
-  BasicMetricSums<G>::zip_fields([k](double& dst, const G& src) { dst = src[k]; }, one, s);
-  return MetricsAccumulator(tc, one).finish();
+  out.n = w.n;
+  out.t_first = w.t_first;
+  out.t_last = w.t_last;
+  int i = 0;
+  BasicMetricSums<G>::zip_fields([&](const G& src) EHS_LAMBDA { out.field[i++] = src[k]; }, sums[l / Isa::kWidth]);
+  out.diverged = false;
+  out.diverged_at_s = 0.0;
 }
 
 /// The batch's coefficients as Lanes.
@@ -168,12 +168,11 @@ inline LoopCoefficients<L> lane_coefficients(const LaneBatch& b) {
   return c;
 }
 
-void run(const LaneBatch& b, Metrics* out) {
-  const SimSpec& s0 = *b.spec[0];
+void run(const LaneBatch& b, LaneSums* out) {
   const int n = b.n;
-  const double tc = s0.controller_period(), dt = s0.sim.dt;
-  const int m = s0.steps_per_sample();
-  const std::size_t K = s0.last_sample();
+  const double tc = b.tc, dt = b.dt;
+  const int m = b.m;
+  const std::size_t K = b.K;
 
   const LoopCoefficients<L> c = lane_coefficients(b);
   LoopCoefficients<G> cg[kGroups];  // the same, one register group each
@@ -192,7 +191,7 @@ void run(const LaneBatch& b, Metrics* out) {
   // Stage pressures per lane (a parked lane keeps its last, finite ones), or one for all.
   L ps0(0.0), psh(0.0), ps1(0.0);
   for (int l = 0; l < kLaneWidth; ++l) {
-    const double p = b.tab[l] ? b.tab[l]->ps[0] : lane_supply_pressure(*b.spec[l], 0.0);
+    const double p = b.tab_ps[l] ? b.tab_ps[l][0] : lane_supply_pressure(*b.spec[l], 0.0);
     ps0.set(l, p), psh.set(l, p), ps1.set(l, p);
   }
   double shared_ps0 = ps0[0];
@@ -201,13 +200,18 @@ void run(const LaneBatch& b, Metrics* out) {
   std::size_t step = 0;
   for (std::size_t k = 0; k <= K; ++k) {
     const double t = static_cast<double>(k) * tc;
-    if (b.shared) {  // one row for every lane (parked ones included: any finite value will do)
-      const std::array<double, 4>& row = b.shared->xd[k];
+    if (b.xd_shared) {  // one row for every lane (parked ones included: any finite value will do)
+      const double* row = b.xd_shared + 4 * k;
       for (int i = 0; i < 4; ++i) xd[i] = L(row[i]);
     } else {
       for (int l = 0; l < n; ++l) {
         if (active[l] == 0) continue;
-        const std::array<double, 4> row = b.tab[l] ? b.tab[l]->xd[k] : lane_reference(*b.spec[l], t);
+        double computed[4];
+        const double* row = computed;
+        if (b.tab_xd[l])
+          row = b.tab_xd[l] + 4 * k;
+        else
+          lane_reference(*b.spec[l], t, computed);
         for (int i = 0; i < 4; ++i) xd[i].set(l, row[i]);
       }
     }
@@ -215,7 +219,7 @@ void run(const LaneBatch& b, Metrics* out) {
       for (int l = 0; l < n; ++l)
         if (b.scalar_tsk[l] && active[l] != 0) d.set(l, lane_tsk(*b.scalar_tsk[l], X[0][l] - xd[0][l], X[1][l] - xd[1][l]));
     // The controller sample, one register group at a time.
-    const bool window = in_window(s0.sim, t);
+    const bool window = t >= b.t_window;  // in_window()
     // The window's counters before this sample: a lane that diverges here is finished with them
     // (its own sums are not added to, since it is not kept).
     const Window window_before{sums[0].n, sums[0].t_first, sums[0].t_last};
@@ -240,7 +244,7 @@ void run(const LaneBatch& b, Metrics* out) {
     if (any_of(diverged)) {
       for (int l = 0; l < n; ++l) {
         if (diverged[l] == 0) continue;
-        out[l] = finish_lane(sums, l, tc, window_before);
+        finish_lane(sums, l, window_before, out[l]);
         out[l].diverged = true;
         out[l].diverged_at_s = t;
         --remaining;
@@ -254,8 +258,8 @@ void run(const LaneBatch& b, Metrics* out) {
     }
     if (remaining == 0) return;
     if (k == K) break;
-    if (b.shared) {
-      const double* ps = b.shared->ps.data();
+    if (b.ps_shared) {
+      const double* ps = b.ps_shared;
       for (int j = 0; j < m; ++j, ++step) {
         const double h = ps[2 * step + 1], e1 = ps[2 * step + 2];
         plant_step(c, X, spool, u_sat, v, sv, dt, shared_ps0, h, e1);
@@ -267,9 +271,9 @@ void run(const LaneBatch& b, Metrics* out) {
       for (int l = 0; l < n; ++l) {
         if (active[l] == 0) continue;
         ps0.set(l, ps1[l]);
-        if (b.tab[l]) {
-          psh.set(l, b.tab[l]->ps[2 * step + 1]);
-          ps1.set(l, b.tab[l]->ps[2 * step + 2]);
+        if (b.tab_ps[l]) {
+          psh.set(l, b.tab_ps[l][2 * step + 1]);
+          ps1.set(l, b.tab_ps[l][2 * step + 2]);
         } else {
           psh.set(l, lane_supply_pressure(*b.spec[l], static_cast<double>(step) * dt + 0.5 * dt));
           ps1.set(l, lane_supply_pressure(*b.spec[l], static_cast<double>(step + 1) * dt));
@@ -279,7 +283,7 @@ void run(const LaneBatch& b, Metrics* out) {
     }
   }
   for (int l = 0; l < n; ++l)
-    if (active[l] != 0) out[l] = finish_lane(sums, l, tc, {sums[0].n, sums[0].t_first, sums[0].t_last});
+    if (active[l] != 0) finish_lane(sums, l, {sums[0].n, sums[0].t_first, sums[0].t_last}, out[l]);
 }
 
 /// The lane floor (bench/tuning_bench.cpp): `steps` plant steps of every lane from rest with v
@@ -289,8 +293,8 @@ double plant_steps(const LaneBatch& b, std::size_t steps, double v_held) {
   PlantState<L> X{L(0.0), L(0.0), L(0.0)};
   L spool(0.0);
   const L v(v_held), s = sign_of(v);
-  const double* ps = b.shared->ps.data();
-  const double dt = b.spec[0]->sim.dt;
+  const double* ps = b.ps_shared;
+  const double dt = b.dt;
   for (std::size_t n = 0; n < steps; ++n) plant_step(c, X, spool, v, v, s, dt, ps[2 * n], ps[2 * n + 1], ps[2 * n + 2]);
   double sum = 0;
   for (int l = 0; l < kLaneWidth; ++l) sum += X[0][l];

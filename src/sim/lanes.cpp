@@ -111,8 +111,31 @@ void run_batch(const detail::LaneOps& ops, const SimSpec* const* specs, const Ts
   b.shared = b.tab[0];
   for (int l = 1; l < n; ++l)
     if (b.tab[l] != b.shared) b.shared = nullptr;
-  ops.run(b, out);
+  detail::resolve_timing(b);
+  detail::LaneSums sums[kMaxLanes];
+  ops.run(b, sums);
+  const double tc = b.tc;
+  for (int l = 0; l < n; ++l) {
+    MetricsAccumulator::Sums one;
+    one.n = sums[l].n;
+    one.t_first = sums[l].t_first;
+    one.t_last = sums[l].t_last;
+    int i = 0;
+    MetricsAccumulator::Sums::zip_fields([&](double& dst) { dst = sums[l].field[i++]; }, one);
+    out[l] = MetricsAccumulator(tc, one).finish();
+    out[l].diverged = sums[l].diverged;
+    out[l].diverged_at_s = sums[l].diverged_at_s;
+  }
 }
+
+/// BasicMetricSums' field count, as the kernels' LaneSums holds them.
+constexpr int metric_sum_fields() {
+  MetricsAccumulator::Sums s;
+  int n = 0;
+  MetricsAccumulator::Sums::zip_fields([&](double&) { ++n; }, s);
+  return n;
+}
+static_assert(metric_sum_fields() == detail::kMetricSumFields, "LaneSums holds every field of BasicMetricSums");
 
 }  // namespace
 
@@ -141,7 +164,27 @@ bool set_lane_isa(const std::string& name) {
 namespace detail {
 double lane_tsk(const TskCompensator<double>& f, double e, double de) { return f(e, de); }
 double lane_supply_pressure(const SimSpec& s, double t) { return supply_pressure(s.plant, t); }
-std::array<double, 4> lane_reference(const SimSpec& s, double t) { return s.trajectory.at(t); }
+void lane_reference(const SimSpec& s, double t, double* row) {
+  const std::array<double, 4> r = s.trajectory.at(t);
+  for (int i = 0; i < 4; ++i) row[i] = r[i];
+}
+
+void resolve_timing(LaneBatch& b) {
+  const SimSpec& s0 = *b.spec[0];
+  b.tc = s0.controller_period();
+  b.dt = s0.sim.dt;
+  b.t_window = window_start(s0.sim);
+  b.m = s0.steps_per_sample();
+  b.K = s0.last_sample();
+  const auto rows = [](const SimTables* t) { return t ? t->xd.data()->data() : nullptr; };
+  const auto ps = [](const SimTables* t) { return t ? t->ps.data() : nullptr; };
+  b.xd_shared = rows(b.shared);
+  b.ps_shared = ps(b.shared);
+  for (int l = 0; l < kLaneWidth; ++l) {
+    b.tab_xd[l] = rows(b.tab[l]);
+    b.tab_ps[l] = ps(b.tab[l]);
+  }
+}
 }  // namespace detail
 
 void simulate_lanes(const SimSpec* const* specs, const TskCompensator<double>* const* fuzzy, Metrics* out, int n) {

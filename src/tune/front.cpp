@@ -132,13 +132,15 @@ std::string front_markdown(const nlohmann::json& f) {
                   cell(f["reference_chattering"]) +
                   " V/s among them; each level warm-started from the one below. MSE on 16 fresh kv perturbations "
                   "(median, min-max). On front: not dominated in (fresh median MSE, chattering).\n\n"
-                  "| level (V/s) | chattering (V/s) | MSE nominal (m²) | MSE fresh median (m²) | fresh min–max (m²) | "
-                  "effort (V²) | feasible | on front |\n|---|---|---|---|---|---|---|---|\n";
+                  "\n\n";
+  std::vector<std::vector<std::string>> rows;
   for (const auto& p : f["points"])
-    s += "| " + cell(p["level"]) + " | " + cell(p["chattering"]) + " | " + cell(p["mse"]) + " | " +
-         cell(p["fresh_mse_median"]) + " | " + cell(p["fresh_mse_min"]) + "–" + cell(p["fresh_mse_max"]) + " | " +
-         cell(p["effort"]) + " | " + (p["feasible"].get<bool>() ? "yes" : "no") + " | " +
-         (p["on_front"].get<bool>() ? "yes" : "") + " |\n";
+    rows.push_back({cell(p["level"]), cell(p["chattering"]), cell(p["mse"]), cell(p["fresh_mse_median"]),
+                    cell(p["fresh_mse_min"]) + "–" + cell(p["fresh_mse_max"]), cell(p["effort"]),
+                    p["feasible"].get<bool>() ? "yes" : "no", p["on_front"].get<bool>() ? "yes" : ""});
+  s += markdown_table({"level (V/s)", "chattering (V/s)", "MSE nominal (m²)", "MSE fresh median (m²)",
+                       "fresh min–max (m²)", "effort (V²)", "feasible", "on front"},
+                      rows);
   return s;
 }
 

@@ -48,11 +48,11 @@ ThreadSafety method_thread_safety(const std::string& name) {
   return m ? m->thread_safety : ThreadSafety::none;
 }
 
-std::string unknown_method_message(const std::string& name) {
+std::string unknown_method_message(const std::string& name, const std::string& where) {
   std::vector<std::string> names;
   for (const auto& m : all_methods()) names.push_back(m.name);
   const std::string near = closest_name(name, names);
-  return "--method: \"" + name + "\" is not a method (expected one of `ehstune methods`)" +
+  return (where.empty() ? "" : where + ": ") + "is \"" + name + "\" (expected a method of `ehstune methods`)" +
          (near.empty() ? "" : "; did you mean \"" + near + "\"?");
 }
 

@@ -16,7 +16,7 @@ double num(const nlohmann::json& j, const char* a, const char* b) {
   return j[a][b].get<double>();
 }
 
-std::string cell(double v, int prec = 4) { return std::isnan(v) ? "–" : g(v, prec); }
+std::string cell(double v, int prec = 4) { return format_g(v, prec, NonFinite::dash); }
 
 /// The tuned point's MSE on the fresh kv perturbations: "median (min–max)".
 std::string fresh(const nlohmann::json& j) {
@@ -37,32 +37,31 @@ nlohmann::json load_result(const std::string& file) {
 }
 
 std::string results_table(const std::vector<ResultRow>& rows) {
-  std::string s =
-      "| result | method | seed | starts | MSE start (m²) | MSE heuristic (m²) | MSE tuned (m²) | tuned/heuristic | "
-      "better than start | chattering start → tuned (V/s) | effort tuned (V²) | evaluations | wall time (s) | "
-      "kv sensitivity (spread) | MSE fresh median (min–max) (m²) | constraints |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::vector<std::string>> cells;
   for (const auto& r : rows) {
     const auto& j = r.result;
     const double ms = num(j["start"], "metrics", "mse"), mt = num(j["tuned"], "metrics", "mse");
     const double mr = j.contains("reference") ? num(j["reference"], "metrics", "mse") : NAN;
     const double cs = num(j["start"], "metrics", "chattering"), ct = num(j["tuned"], "metrics", "chattering");
     const double et = num(j["tuned"], "metrics", "effort");
-    std::string ratio = std::isnan(mr) || mr <= 0 ? "–" : g(100.0 * mt / mr, 3) + " %";
-    std::string better = ms > 0 ? g(100.0 * (1.0 - mt / ms), 4) + " %" : "–";
-    std::string flag = j.value("complete", true) ? "" : " (incomplete)";
+    const std::string ratio = std::isnan(mr) || mr <= 0 ? "–" : g(100.0 * mt / mr, 3) + " %";
+    const std::string better = ms > 0 ? g(100.0 * (1.0 - mt / ms), 4) + " %" : "–";
+    const std::string flag = j.value("complete", true) ? "" : " (incomplete)";
     const double spread = j.contains("sensitivity") ? j["sensitivity"].value("relative_spread", NAN) : NAN;
-    s += "| " + r.label + flag + " | " + j.value("method", "?") + " | " + std::to_string(j.value("seed", 0ULL)) + " | " +
-         std::to_string(j.value("starts", 1)) + " | " + cell(ms) + " | " + cell(mr) + " | " + cell(mt) + " | " + ratio +
-         " | " + better + " | " + cell(cs) + " → " + cell(ct) + " | " + cell(et) + " | " +
-         std::to_string(j.value("evaluations", 0L)) + " | " + cell(j.value("wall_time_s", NAN), 3) + " | " +
-         (std::isnan(spread) ? "–" : g(100.0 * spread, 2) + " %") + " | " + fresh(j) + " | " +
-         (!j.contains("constraints") || j["constraints"]["items"].empty()
-              ? "–"
-              : (j.value("feasible", true) ? "feasible" : "INFEASIBLE")) +
-         " |\n";
+    cells.push_back({r.label + flag, j.value("method", "?"), std::to_string(j.value("seed", 0ULL)),
+                     std::to_string(j.value("starts", 1)), cell(ms), cell(mr), cell(mt), ratio, better,
+                     cell(cs) + " → " + cell(ct), cell(et), std::to_string(j.value("evaluations", 0L)),
+                     cell(j.value("wall_time_s", NAN), 3), std::isnan(spread) ? "–" : g(100.0 * spread, 2) + " %",
+                     fresh(j),
+                     !j.contains("constraints") || j["constraints"]["items"].empty()
+                         ? "–"
+                         : (j.value("feasible", true) ? "feasible" : "INFEASIBLE")});
   }
-  return s;
+  return markdown_table({"result", "method", "seed", "starts", "MSE start (m²)", "MSE heuristic (m²)", "MSE tuned (m²)",
+                         "tuned/heuristic", "better than start", "chattering start → tuned (V/s)", "effort tuned (V²)",
+                         "evaluations", "wall time (s)", "kv sensitivity (spread)", "MSE fresh median (min–max) (m²)",
+                         "constraints"},
+                        cells);
 }
 
 }  // namespace ehs

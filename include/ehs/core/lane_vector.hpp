@@ -35,86 +35,61 @@
 
 namespace ehs {
 
-template <int W, class Isa>
-struct LaneInt;
-
-/// GCC vector types of W lanes (vector_size cannot depend on a template parameter).
-template <int W>
+/// GCC vector types of W elements E (vector_size cannot depend on a template parameter).
+template <class E, int W>
 struct VectorOf;
-#define EHS_VECTOR_OF(w)                                                    \
-  template <>                                                              \
-  struct VectorOf<w> {                                                     \
-    typedef double Double __attribute__((vector_size(8 * w)));             \
-    typedef std::int64_t Int __attribute__((vector_size(8 * w)));          \
+#define EHS_VECTOR_OF(E, w)                                       \
+  template <>                                                    \
+  struct VectorOf<E, w> {                                        \
+    typedef E type __attribute__((vector_size(sizeof(E) * w)));  \
   };
-EHS_VECTOR_OF(2)
-EHS_VECTOR_OF(4)
-EHS_VECTOR_OF(8)
+EHS_VECTOR_OF(double, 2)
+EHS_VECTOR_OF(double, 4)
+EHS_VECTOR_OF(double, 8)
+EHS_VECTOR_OF(std::int64_t, 2)
+EHS_VECTOR_OF(std::int64_t, 4)
+EHS_VECTOR_OF(std::int64_t, 8)
 #undef EHS_VECTOR_OF
 
-/// W doubles, one per lane, held as W / Isa::kWidth registers of the instruction set (a vector
-/// wider than the registers would be lowered lane by lane for selects).
-template <int W, class Isa>
-struct Lanes {
+/// W values E, one per lane, held as W / Isa::kWidth registers of the instruction set (a vector
+/// wider than the registers would be lowered lane by lane for selects). Two element types:
+/// Lanes (doubles) and LaneInt (64-bit lane masks, all bits set = true, and table indices).
+template <class E, int W, class Isa>
+struct LaneArray {
   static constexpr int width = W;
   static constexpr int kPer = Isa::kWidth;  ///< lanes per register
   static constexpr int kRegs = W / kPer;
-  using V = typename VectorOf<kPer>::Double;
+  using V = typename VectorOf<E, kPer>::type;
   V r[kRegs];
 
-  Lanes() = default;
-  EHS_INLINE Lanes(double x) {  // NOLINT: a double broadcasts, as in scalar code
+  LaneArray() = default;
+  EHS_INLINE LaneArray(E x) {  // NOLINT: a value broadcasts, as in scalar code
 #pragma GCC unroll 8
     for (int g = 0; g < kRegs; ++g) r[g] = V{} + x;
   }
   // Copies register by register: a plain struct copy is done in 16-byte pieces (GCC's
   // move-by-pieces), which the next full-register load cannot forward from (a stall per copy).
-  EHS_INLINE Lanes(const Lanes& o) {
+  EHS_INLINE LaneArray(const LaneArray& o) {
 #pragma GCC unroll 8
     for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
   }
-  EHS_INLINE Lanes& operator=(const Lanes& o) {
+  EHS_INLINE LaneArray& operator=(const LaneArray& o) {
 #pragma GCC unroll 8
     for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
     return *this;
   }
-  EHS_INLINE double operator[](int l) const { return r[l / kPer][l % kPer]; }
-  EHS_INLINE void set(int l, double x) { r[l / kPer][l % kPer] = x; }
+  EHS_INLINE E operator[](int l) const { return r[l / kPer][l % kPer]; }
+  EHS_INLINE void set(int l, E x) { r[l / kPer][l % kPer] = x; }
 };
-
-/// W 64-bit integers: lane masks (all bits set = true, 0 = false) and table indices.
 template <int W, class Isa>
-struct LaneInt {
-  static constexpr int width = W;
-  static constexpr int kPer = Isa::kWidth;
-  static constexpr int kRegs = W / kPer;
-  using V = typename VectorOf<kPer>::Int;
-  V r[kRegs];
-
-  LaneInt() = default;
-  EHS_INLINE LaneInt(std::int64_t x) {  // NOLINT
-#pragma GCC unroll 8
-    for (int g = 0; g < kRegs; ++g) r[g] = V{} + x;
-  }
-  // Copies register by register: a plain struct copy is done in 16-byte pieces (GCC's
-  // move-by-pieces), which the next full-register load cannot forward from (a stall per copy).
-  EHS_INLINE LaneInt(const LaneInt& o) {
-#pragma GCC unroll 8
-    for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
-  }
-  EHS_INLINE LaneInt& operator=(const LaneInt& o) {
-#pragma GCC unroll 8
-    for (int g = 0; g < kRegs; ++g) r[g] = o.r[g];
-    return *this;
-  }
-  EHS_INLINE std::int64_t operator[](int l) const { return r[l / kPer][l % kPer]; }
-  EHS_INLINE void set(int l, std::int64_t x) { r[l / kPer][l % kPer] = x; }
-};
+using Lanes = LaneArray<double, W, Isa>;
+template <int W, class Isa>
+using LaneInt = LaneArray<std::int64_t, W, Isa>;
 
 template <class T>
 struct is_lanes : std::false_type {};
 template <int W, class I>
-struct is_lanes<Lanes<W, I>> : std::true_type {};
+struct is_lanes<LaneArray<double, W, I>> : std::true_type {};
 template <class T>
 inline constexpr bool is_lanes_v = is_lanes<T>::value;
 
@@ -126,7 +101,7 @@ struct LaneTraits {
   using Value = double;  ///< what a plain double of the model (a reference, a pressure) is
 };
 template <int W, class I>
-struct LaneTraits<Lanes<W, I>> {
+struct LaneTraits<LaneArray<double, W, I>> {
   using Mask = LaneInt<W, I>;
   using Index = LaneInt<W, I>;
   using Value = Lanes<W, I>;

@@ -51,7 +51,7 @@ struct BasicMetricSums {
   }
 
   template <class F, class... C>
-  static void zip_fields(F&& f, C&... c) {
+  static constexpr void zip_fields(F&& f, C&... c) {
     f(c.prev_usat...), f(c.se2...), f(c.sx...), f(c.sx2...), f(c.sae...), f(c.su2...), f(c.chat...);
     f(c.max_e...), f(c.max_u...);
   }

@@ -92,8 +92,9 @@ std::shared_ptr<const SimTables> make_tables(const SimSpec& spec);
 /// fluctuation, trajectory and timing), so one table can serve both (e.g. a sweep over kv).
 bool same_tables(const SimSpec& a, const SimSpec& b);
 
-/// True at a sample inside the metric window, t_start <= t_k (to 1e-12 s).
-inline bool in_window(const SimulationParams& sim, double t) { return t >= sim.t_start - 1e-12; }
+/// The metric window: samples at t >= window_start() (t_start to 1e-12 s); in_window() is that test.
+inline double window_start(const SimulationParams& sim) { return sim.t_start - 1e-12; }
+inline bool in_window(const SimulationParams& sim, double t) { return t >= window_start(sim); }
 
 /// The tables of `spec` if they fit it: tables made for another horizon or step are ignored
 /// rather than read past their end.

@@ -34,8 +34,9 @@ bool is_method(const std::string& name);
 /// `name`'s thread safety; none for an unknown name (the answer that is always safe).
 ThreadSafety method_thread_safety(const std::string& name);
 
-/// THE unknown-method error: `--method: "x" is not a method (expected one of `ehstune
-/// methods`); did you mean "y"?` (the hint only when a name is close).
-std::string unknown_method_message(const std::string& name);
+/// THE unknown-method error, in the form of every other bad value: `is "x" (expected a method of
+/// `ehstune methods`); did you mean "y"?` (the hint only when a name is close), after `where`
+/// (an option, or a file and JSON path) and ": " when `where` is not empty.
+std::string unknown_method_message(const std::string& name, const std::string& where = "--method");
 
 }  // namespace ehs

@@ -42,6 +42,7 @@ add_library(ehs
   src/config/tuning_section.cpp
   src/config/presets.cpp
   src/config/scenarios.cpp
+  src/fuzzy/precision.cpp
   src/sim/simulator.cpp
   src/sim/lanes.cpp
   src/sim/lane_kernel.cpp
@@ -120,7 +121,8 @@ add_library(ehs_report
   src/report/document.cpp
   src/report/gnuplot.cpp
   src/report/export.cpp
-  src/report/export_c.cpp)
+  src/report/export_c.cpp
+  src/report/export_c_precision.cpp)
 add_library(ehs::report ALIAS ehs_report)
 target_include_directories(ehs_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/report)  # its private headers
 target_link_libraries(ehs_report PUBLIC ehs::tune)

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// `ehstune export RESULT --format fll|fis|c [--out FILE|FOLDER]`.
+/// `ehstune export RESULT --format fll|fis|c [--precision double|float|q31|q15] [--out FILE|FOLDER]`.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -9,6 +9,7 @@ namespace ehs::cli {
 
 struct ExportArgs {
   std::string file, format, out;
+  std::string precision;  ///< empty: double (C only)
 };
 /// Adds the subcommand to `app`; the values land in `a`.
 CLI::App* add_export_command(CLI::App& app, ExportArgs& a);

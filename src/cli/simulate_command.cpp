@@ -42,6 +42,9 @@ std::string row_label(const Config& c) {
 CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& a) {
   auto* sim = app.add_subcommand("simulate", "Simulate one config; print its metrics as JSON");
   sim->add_option("config", a.config, "Config (or tuned result) JSON")->required();
+  sim->add_option("--precision", a.precision,
+                  "Evaluate the compensator as the exported float/q31/q15 C does (overrides fuzzy.precision)")
+      ->check(CLI::IsMember({"double", "float", "q31", "q15"}));
   sim->add_option("--trace", a.trace, "Write the trace CSV (t,x,x_d,e,de,u,v,Ps,dx,ddx,dx_d,ddx_d,dddx_d) at the controller rate");
   return sim;
 }
@@ -56,8 +59,19 @@ int run_simulate(const SimulateArgs& a) {
   const std::string& file = a.config;
   const std::string& trace_file = a.trace;
   const nlohmann::json doc = ehs::read_json_file(file);
-  const Config c = ehs::parse_config(doc, file);
   const bool is_result = doc.is_object() && doc.contains("config") && doc.contains("tool");  // as parse_config
+  Config c;
+  if (a.precision.empty()) {
+    c = ehs::parse_config(doc, file);
+  } else {
+    // As if the file said fuzzy.precision = P (so the same checks and messages apply).
+    nlohmann::json d = doc;
+    nlohmann::json& cfg = is_result ? d["config"] : d;
+    if (!cfg.is_object() || !cfg.contains("fuzzy") || !cfg["fuzzy"].is_object())
+      throw ehs::ConfigError(file + ": " + (is_result ? "/config" : "") + "/fuzzy: missing (expected a fuzzy section with --precision)");
+    cfg["fuzzy"]["precision"] = a.precision;
+    c = ehs::parse_config(d, file);
+  }
   if (!c.scenarios_json.is_null()) {
     // Every scenario through the parallel evaluator; per-scenario metrics and the aggregates.
     if (!trace_file.empty()) throw ehs::ConfigError("--trace: a config with scenarios has no single trace (expected a config without \"scenarios\")");

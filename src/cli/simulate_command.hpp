@@ -10,6 +10,7 @@ namespace ehs::cli {
 
 struct SimulateArgs {
   std::string config, trace;
+  std::string precision;  ///< overrides fuzzy.precision when set
 };
 /// Adds the subcommand to `app`; the values land in `a`.
 CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& a);

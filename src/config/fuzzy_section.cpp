@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "ehs/config/enum_names.hpp"
 #include "ehs/config/fuzzy_spec.hpp"
@@ -17,6 +18,8 @@ std::vector<double> FuzzySpec::rule_outputs() const {
 TskCompensator<double> FuzzySpec::make() const {
   return TskCompensator<double>(rules, tnorm, centers_e, centers_de, rule_outputs());
 }
+
+CompensatorVariant FuzzySpec::make_variant() const { return ehs::make_variant(make(), precision); }
 
 static constexpr std::size_t kMaxCenters = 1000;
 
@@ -88,6 +91,14 @@ FuzzySpec parse_fuzzy(JsonReader r, ControllerType ctrl) {
       r.fail("outputs", "has " + std::to_string(f.outputs.size()) + " values (expected " + std::to_string(ne) +
                             ", one per rule" + (f.rules == RuleBase::grid ? " of the diagonal table)" : ")"));
   }
+  f.precision = read_enum(r, "precision", Precision::f64, kPrecisionNames);
+  if (f.precision != Precision::f64) {
+    try {
+      (void)f.make_variant();
+    } catch (const std::invalid_argument& e) {
+      r.fail("precision", std::string("is \"") + name_of(f.precision) + "\", but " + e.what());
+    }
+  }
   r.finish();
   return f;
 }
@@ -107,6 +118,7 @@ nlohmann::json to_json(const FuzzySpec& f) {
   } else {
     j["outputs"] = f.outputs;
   }
+  if (f.precision != Precision::f64) j["precision"] = name_of(f.precision);
   return j;
 }
 

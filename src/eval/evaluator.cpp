@@ -132,8 +132,17 @@ namespace {
 
 /// Runs `n` (spec, compensator) tasks in lane batches across threads; task i writes out[i].
 /// Batches hold ceil(n / threads) tasks (at most kMaxLanes) so that every thread gets work.
+/// `variant` (not null): every task with a compensator runs it in that precision, on the scalar
+/// simulator (the lanes evaluate in double only).
 void run_tasks(std::size_t n, int threads, bool lanes_ok, const std::function<const SimSpec*(std::size_t)>& spec_of,
-               const std::function<const TskCompensator<double>*(std::size_t)>& comp_of, Metrics* out) {
+               const std::function<const TskCompensator<double>*(std::size_t)>& comp_of, Metrics* out,
+               const CompensatorVariant* variant = nullptr) {
+  if (variant) {
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (n > 1)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+      out[i] = comp_of(i) ? simulate_metrics(*spec_of(i), *variant) : simulate_metrics(*spec_of(i), nullptr);
+    return;
+  }
   if (!lanes_ok) {
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (n > 1)
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) out[i] = simulate_metrics(*spec_of(i), comp_of(i));
@@ -162,13 +171,14 @@ bool Evaluator::lanes_ok() const {
   return true;
 }
 
-std::vector<Evaluation> Evaluator::evaluate_comps(const std::vector<const TskCompensator<double>*>& comps) const {
+std::vector<Evaluation> Evaluator::evaluate_comps(const std::vector<const TskCompensator<double>*>& comps,
+                                                  const CompensatorVariant* variant) const {
   const std::vector<SimSpec>& runs = runs_.empty() ? scenarios_ : runs_;
   const std::size_t S = scenarios_.size(), R = runs.size(), K = R / S, n = comps.size() * R;
   std::vector<Metrics> all(n);
   run_tasks(
       n, threads_, lanes_ok(), [&](std::size_t i) { return &runs[i % R]; }, [&](std::size_t i) { return comps[i / R]; },
-      all.data());
+      all.data(), variant);
   std::vector<Evaluation> out(comps.size());
   for (std::size_t c = 0; c < comps.size(); ++c) {
     Evaluation& e = out[c];
@@ -198,6 +208,10 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<std::vector<double
 
 Evaluation Evaluator::evaluate_replicas(const FuzzySpec* f) const {
   const TskCompensator<double> comp = f ? f->make() : TskCompensator<double>();
+  if (f && f->precision != Precision::f64) {
+    const CompensatorVariant v = f->make_variant();
+    return evaluate_comps({&comp}, &v).front();
+  }
   return evaluate_comps({f ? &comp : nullptr}).front();
 }
 
@@ -208,9 +222,11 @@ Evaluation Evaluator::evaluate(std::span<const double> x) const {
 std::vector<Metrics> Evaluator::evaluate_spec(const FuzzySpec* f) const {
   std::vector<Metrics> out(scenarios_.size());
   const TskCompensator<double> comp = f ? f->make() : TskCompensator<double>();
+  const bool reduced = f && f->precision != Precision::f64;
+  const CompensatorVariant v = reduced ? f->make_variant() : CompensatorVariant();
   run_tasks(
       scenarios_.size(), threads_, lanes_ok(), [&](std::size_t s) { return &scenarios_[s]; },
-      [&](std::size_t) { return f ? &comp : nullptr; }, out.data());
+      [&](std::size_t) { return f ? &comp : nullptr; }, out.data(), reduced ? &v : nullptr);
   return out;
 }
 

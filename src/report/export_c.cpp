@@ -238,15 +238,15 @@ void ehs_reference(double t, double xd[4]) {
   return x;
 }
 
-void write_c_export(const Config& c, const std::string& dir, const std::string& name) {
-  const CExport x = export_c(c, name);
+void write_c_export(const Config& c, const std::string& dir, const std::string& name, Precision p) {
+  const CExport x = p == Precision::f64 ? export_c(c, name) : export_c_precision(c, name, p);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw OutputError(dir + ": cannot create the folder (" + ec.message() + ")");
-  const auto h = std::filesystem::path(dir) / "ehs_controller.h";
+  const auto h = std::filesystem::path(dir) / (x.stem + ".h");
   write_file_atomic(h.string(), x.header);
   try {
-    write_file_atomic((std::filesystem::path(dir) / "ehs_controller.c").string(), x.source);
+    write_file_atomic((std::filesystem::path(dir) / (x.stem + ".c")).string(), x.source);
   } catch (...) {
     std::filesystem::remove(h, ec);  // not half a pair
     throw;

@@ -36,7 +36,10 @@ Metrics simulate_metrics(const SimSpec& spec, const TskCompensator<double>* fuzz
   return simulate<double>(spec, fuzzy);
 }
 
-Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy, std::vector<TraceRow>& trace) {
+namespace {
+
+template <class Comp>
+Metrics trace_of(const SimSpec& spec, const Comp* fuzzy, std::vector<TraceRow>& trace) {
   trace.clear();
   if (spec.last_sample() + 1 > kMaxTraceRows)
     throw std::length_error("simulate_trace: " + std::to_string(spec.last_sample() + 1) + " rows, over the limit of " +
@@ -52,6 +55,20 @@ Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy,
       finite = finite && std::isfinite(v);
     if (finite) trace.push_back(r);
   });
+}
+
+}  // namespace
+
+Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy, std::vector<TraceRow>& trace) {
+  return trace_of(spec, fuzzy, trace);
+}
+
+Metrics simulate_metrics(const SimSpec& spec, const CompensatorVariant& fuzzy) {
+  return std::visit([&](const auto& c) { return simulate<double>(spec, &c); }, fuzzy);
+}
+
+Metrics simulate_trace(const SimSpec& spec, const CompensatorVariant& fuzzy, std::vector<TraceRow>& trace) {
+  return std::visit([&](const auto& c) { return trace_of(spec, &c, trace); }, fuzzy);
 }
 
 }  // namespace ehs

@@ -176,6 +176,11 @@ void check_tunable(const Config& c, const std::string& method) {
   if (!c.fuzzy) throw ConfigError(c.file + ": /fuzzy: missing (expected a fuzzy section to start the tuning from)");
   const MethodInfo* m = find_method(method);
   if (!m) throw ConfigError(unknown_method_message(method));
+  // The search evaluates in lanes (double) and Ceres differentiates a Jet compensator; a
+  // quantized one is piecewise constant. The precision is for simulating and exporting a result.
+  if (c.fuzzy->precision != Precision::f64)
+    throw ConfigError(c.file + ": /fuzzy/precision: is \"" + name_of(c.fuzzy->precision) +
+                      "\" (expected \"double\" to tune; set it on the tuned result to simulate that variant)");
   const bool ceres = m->library == MethodLibrary::ceres;
   if (ceres && c.tuning.w_chattering > 0)
     throw ConfigError(c.file + ": /tuning/w_chattering: is not a least-squares term (expected 0 with " + method +

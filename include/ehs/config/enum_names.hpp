@@ -11,6 +11,7 @@
 #include "ehs/config/scenarios.hpp"
 #include "ehs/config/tuning_spec.hpp"
 #include "ehs/control/controller.hpp"
+#include "ehs/fuzzy/precision.hpp"
 #include "ehs/fuzzy/tsk.hpp"
 #include "ehs/plant/plant.hpp"
 
@@ -26,6 +27,8 @@ inline constexpr EnumName<ControllerType> kControllerTypeNames[] = {{ControllerT
 inline constexpr EnumName<Switching> kSwitchingNames[] = {{Switching::sign, "sign"}, {Switching::sat, "sat"}};
 inline constexpr EnumName<RuleBase> kRuleBaseNames[] = {{RuleBase::paired, "paired"}, {RuleBase::grid, "grid"}};
 inline constexpr EnumName<TNorm> kTNormNames[] = {{TNorm::product, "product"}, {TNorm::min, "min"}};
+inline constexpr EnumName<Precision> kPrecisionNames[] = {
+    {Precision::f64, "double"}, {Precision::f32, "float"}, {Precision::q31, "q31"}, {Precision::q15, "q15"}};
 inline constexpr EnumName<FluctuationProfile> kFluctuationProfileNames[] = {{FluctuationProfile::none, "none"},
                                                                             {FluctuationProfile::constant, "constant"},
                                                                             {FluctuationProfile::sine, "sine"},
@@ -58,6 +61,7 @@ inline const char* name_of(ControllerType t) { return name_in(kControllerTypeNam
 inline const char* name_of(Switching s) { return name_in(kSwitchingNames, s); }
 inline const char* name_of(RuleBase r) { return name_in(kRuleBaseNames, r); }
 inline const char* name_of(TNorm t) { return name_in(kTNormNames, t); }
+inline const char* name_of(Precision p) { return name_in(kPrecisionNames, p); }
 inline const char* name_of(FluctuationProfile p) { return name_in(kFluctuationProfileNames, p); }
 inline const char* name_of(ReplicaAggregate a) { return name_in(kReplicaAggregateNames, a); }
 inline const char* name_of(Aggregate a) { return name_in(kAggregateNames, a); }

@@ -8,6 +8,7 @@
 
 #include "ehs/config/json_reader.hpp"
 #include "ehs/control/controller.hpp"
+#include "ehs/fuzzy/precision.hpp"
 #include "ehs/fuzzy/tsk.hpp"
 
 namespace ehs {
@@ -19,10 +20,15 @@ struct FuzzySpec {
   TNorm tnorm = TNorm::product;
   std::vector<double> centers_e, centers_de, outputs;
   bool table = false;
+  /// How the simulator evaluates the compensator (`precision`, fuzzy/precision.hpp): double
+  /// (the default, written to JSON only when not double), or as a float/q31/q15 controller does.
+  Precision precision = Precision::f64;
 
   /// The outputs in the form the compensator uses (grid 1-D vectors expanded diagonally).
   std::vector<double> rule_outputs() const;
   TskCompensator<double> make() const;
+  /// make() in `precision` (std::invalid_argument when the sets do not fit it; parse_fuzzy checks).
+  CompensatorVariant make_variant() const;
 };
 
 /// Reads a fuzzy section (exposed for the tuner and tests). `ctrl` picks default sets.

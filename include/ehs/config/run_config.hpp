@@ -9,8 +9,10 @@
 
 namespace ehs {
 
+/// The compensator runs in the fuzzy section's `precision` (double: exactly as before).
 inline Metrics run_config(const Config& c) {
   if (c.fuzzy) {
+    if (c.fuzzy->precision != Precision::f64) return simulate_metrics(c.spec, c.fuzzy->make_variant());
     const auto f = c.fuzzy->make();
     return simulate_metrics(c.spec, &f);
   }
@@ -19,6 +21,7 @@ inline Metrics run_config(const Config& c) {
 
 inline Metrics run_config(const Config& c, std::vector<TraceRow>& trace) {
   if (c.fuzzy) {
+    if (c.fuzzy->precision != Precision::f64) return simulate_trace(c.spec, c.fuzzy->make_variant(), trace);
     const auto f = c.fuzzy->make();
     return simulate_trace(c.spec, &f, trace);
   }

@@ -84,7 +84,8 @@ class Evaluator {
   Evaluation evaluate(std::span<const double> x) const;
   /// One simulation (thread-safe; used by the Ceres residuals and tests).
   Metrics simulate_one(std::span<const double> x, std::size_t scenario) const;
-  /// Metrics of an arbitrary fuzzy section (or none) on every scenario, in parallel.
+  /// Metrics of an arbitrary fuzzy section (or none) on every scenario, in parallel; a section
+  /// with a reduced `precision` runs on the scalar simulator in that precision (not in lanes).
   std::vector<Metrics> evaluate_spec(const FuzzySpec* f) const;
   /// An arbitrary fuzzy section (or none) on every scenario of every replica, like evaluate(x).
   Evaluation evaluate_replicas(const FuzzySpec* f) const;
@@ -93,7 +94,9 @@ class Evaluator {
  private:
   bool lanes_ok() const;
   /// Runs every compensator (null = none) on every replica of every scenario.
-  std::vector<Evaluation> evaluate_comps(const std::vector<const TskCompensator<double>*>& comps) const;
+  /// `variant` (not null): the compensators run in that precision instead (scalar simulator).
+  std::vector<Evaluation> evaluate_comps(const std::vector<const TskCompensator<double>*>& comps,
+                                         const CompensatorVariant* variant = nullptr) const;
   Parameterization par_;
   std::vector<SimSpec> scenarios_;
   ObjectiveSpec objective_;

@@ -54,17 +54,24 @@ namespace ehs {
 
 enum class ExportFormat { fll, fis, c };
 
-/// The C export: ehs_controller.h and ehs_controller.c.
+/// The C export: STEM.h and STEM.c (ehs_controller, or ehs_compensator_<precision>).
 struct CExport {
   std::string header, source;
+  std::string stem = "ehs_controller";
 };
 
 /// C99 code of the tuned compensator and the complete control law of config `c` (its fuzzy
 /// section, controller, nominal model, u_max, sampling and reference), bit-identical to ehstune
 /// in double precision (see the generated header for the contract).
 CExport export_c(const Config& c, const std::string& name);
-/// Writes DIR/ehs_controller.h and DIR/ehs_controller.c atomically (creating DIR).
-void write_c_export(const Config& c, const std::string& dir, const std::string& name);
+/// C99 code of the compensator alone in a reduced precision (float, q31, q15; fuzzy/precision.hpp):
+/// ehs_compensator_<p>.h/.c, the code ehstune evaluates with fuzzy.precision = p, with the
+/// scalings and the worst-case error against the double compensator (measure_precision_bound)
+/// stated in the header. ConfigError when the sets do not fit the format.
+CExport export_c_precision(const Config& c, const std::string& name, Precision p);
+/// Writes DIR/STEM.h and DIR/STEM.c atomically (creating DIR): export_c for double, else
+/// export_c_precision.
+void write_c_export(const Config& c, const std::string& dir, const std::string& name, Precision p = Precision::f64);
 
 /// How the FLL is scaled (stated in the file): fuzzylite's inputs are scale_e * e (in units of
 /// 2^-exp_e m) and scale_de * e' (2^-exp_de m/s), powers of two that make every set width and

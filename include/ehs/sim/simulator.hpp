@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ehs/control/controller.hpp"
+#include "ehs/fuzzy/precision.hpp"
 #include "ehs/fuzzy/tsk.hpp"
 #include "ehs/plant/plant.hpp"
 #include "ehs/sim/closed_loop.hpp"
@@ -122,9 +123,12 @@ inline LoopCoefficients<double> loop_coefficients(const SimSpec& spec) {
   return c;
 }
 
-/// Runs the closed loop and returns its metrics. `fuzzy` may be null (no compensation).
-template <class T, class Observer = NoObserver>
-Metrics simulate(const SimSpec& spec, const TskCompensator<T>* fuzzy, Observer&& observe = {}) {
+/// Runs the closed loop and returns its metrics. `fuzzy` may be null (no compensation). `Comp`
+/// is TskCompensator<T>, or for T = double one of the reduced-precision variants
+/// (fuzzy/precision.hpp): anything with `T operator()(const T& e, const T& de) const`, resolved
+/// at compile time, so the loop makes no virtual call.
+template <class T, class Comp, class Observer = NoObserver>
+Metrics simulate(const SimSpec& spec, const Comp* fuzzy, Observer&& observe = {}) {
   const LoopCoefficients<double> c = loop_coefficients(spec);
   const double tc = spec.controller_period();
   const double dt = spec.sim.dt;
@@ -186,5 +190,9 @@ inline constexpr std::size_t kMaxTraceRows = 1000000;
 Metrics simulate_metrics(const SimSpec& spec, const TskCompensator<double>* fuzzy);
 /// The trace stops at the last row whose values are all finite (a diverging run).
 Metrics simulate_trace(const SimSpec& spec, const TskCompensator<double>* fuzzy, std::vector<TraceRow>& trace);
+/// The same with the compensator in any precision (`fuzzy.precision`): the variant is chosen
+/// once, outside the loop (std::visit), and the double one is exactly the calls above.
+Metrics simulate_metrics(const SimSpec& spec, const CompensatorVariant& fuzzy);
+Metrics simulate_trace(const SimSpec& spec, const CompensatorVariant& fuzzy, std::vector<TraceRow>& trace);
 
 }  // namespace ehs

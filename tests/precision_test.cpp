@@ -154,7 +154,7 @@ TEST_P(PrecisionExport, CompilesStrictlyMatchesBitForBitAndHoldsItsBound) {
     const std::string body = source.substr(0, source.find("ehs_" + p + "_from_real(double"));
     EXPECT_EQ(body.find("double"), std::string::npos);
     EXPECT_EQ(body.find("float"), std::string::npos);
-    EXPECT_NE(header.find("FRAC_E = "), std::string::npos);
+    EXPECT_NE(header.find("FRAC_E  = "), std::string::npos);
     EXPECT_NE(header.find("representable ["), std::string::npos);
   }
   std::string harness = k.precision == Precision::f32 ? kHarnessFloat : kHarnessQ;
@@ -213,7 +213,8 @@ TEST_P(PrecisionExport, CompilesStrictlyMatchesBitForBitAndHoldsItsBound) {
     EXPECT_EQ(strength < tier_w[0], ehs::in_jump_band(ref, v, e, de));
     if (strength < tier_w[0]) {
       ++band;
-      if (!(std::fabs(mine) <= max_d * (1 + 1e-6)) && ++band_bad <= 5)
+      // (max |D| rounded to the output format: at most half a step, <= 2^-15 max |D|, above it)
+      if (!(std::fabs(mine) <= max_d * (1 + std::ldexp(1.0, -13))) && ++band_bad <= 5)
         ADD_FAILURE() << "in the jump band at e=" << e << " de=" << de << ": |d| = " << std::fabs(mine)
                       << " > max |D| = " << max_d;
       continue;
@@ -232,7 +233,9 @@ TEST_P(PrecisionExport, CompilesStrictlyMatchesBitForBitAndHoldsItsBound) {
   EXPECT_EQ(over, 0);
   EXPECT_EQ(band_bad, 0);
   // The band is an honest exclusion: none with grid rules, a sliver with paired ones.
-  if (f.rules == ehs::RuleBase::grid) EXPECT_EQ(band, 0u);
+  if (f.rules == ehs::RuleBase::grid) {
+    EXPECT_EQ(band, 0u);
+  }
   EXPECT_LT(static_cast<double>(band), 0.10 * static_cast<double>(pts.size()));
   // An a-priori ceiling where W >= 1/4, so that an error in the algorithm ehstune and the C
   // share (which the measured bound would follow) still fails: float 1e-4, q31 1e-5, q15 5 % of

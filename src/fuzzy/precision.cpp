@@ -341,6 +341,7 @@ PrecisionBound measure_precision_bound(const TskCompensator<double>& ref, const 
   b.max_abs_output = max_abs(ref.outputs());
   b.output_step = output_step(v, b.max_abs_output);
   for (double w : precision_tiers(b.precision)) b.tiers.push_back({w});
+  std::vector<double> slope(b.tiers.size(), 0.0), wmin(b.tiers.size(), 1.0);
   constexpr std::size_t kUniform = 200000;
   std::size_t structured = 0, band_uniform = 0;
   const auto pts = precision_sample_points(ref, v, 1, kUniform, &structured);
@@ -356,8 +357,14 @@ PrecisionBound measure_precision_bound(const TskCompensator<double>& ref, const 
       continue;
     }
     const double err = std::fabs(dv - ref(e, de));
-    for (PrecisionTier& t : b.tiers) {
+    for (std::size_t ti = 0; ti < b.tiers.size(); ++ti) {
+      PrecisionTier& t = b.tiers[ti];
       if (!(s >= t.min_strength)) continue;
+      // Next to the corners the error scales like 1/W: track err*W and the smallest W seen, to
+      // extrapolate to the tier's edge (W = its threshold) where the sample has no point.
+      const double sw = std::min(s, 1.0);
+      slope[ti] = std::max(slope[ti], err * sw);
+      wmin[ti] = std::min(wmin[ti], sw);
       ++t.points;
       if (err > t.measured) {
         t.measured = err;
@@ -367,7 +374,13 @@ PrecisionBound measure_precision_bound(const TskCompensator<double>& ref, const 
     }
   }
   b.band_area = static_cast<double>(band_uniform) / static_cast<double>(kUniform);
-  for (PrecisionTier& t : b.tiers) t.bound = 1.25 * t.measured + b.output_step;
+  for (std::size_t ti = 0; ti < b.tiers.size(); ++ti) {
+    PrecisionTier& t = b.tiers[ti];
+    // The 1/W extrapolation from the smallest W seen down to the threshold, when the sample
+    // reached near it (wmin < 2 * threshold; grid rules have W ~ 1 and keep the measured error).
+    const double edge = wmin[ti] < 2.0 * t.min_strength ? slope[ti] / t.min_strength : 0.0;
+    t.bound = 2.0 * std::max(t.measured, edge) + b.output_step;
+  }
   b.bound = b.tiers[0].bound;
   b.measured = b.tiers[0].measured;
   b.worst_e = b.tiers[0].worst_e;

@@ -79,12 +79,14 @@ std::string bound_text(const PrecisionBound& b, bool paired, const char* unit, c
     << "\n"
     << " * points: every centre and 1/2..64 input steps either side of it, fractions 1e-3..1-1e-3 of\n"
     << " * every segment, a 65-point grid over the outer centres +-10 % of the span (all combinations),\n"
-    << " * 2e5 uniform points and 1e5 within 16 steps of a centre line. Each stated bound is 1.25x the\n"
-    << " * largest error seen plus one output step (" << g(b.output_step, 4) << " " << unit
+    << " * 2e5 uniform points and 1e5 within 16 steps of a centre line. Each stated bound is twice the\n"
+    << " * larger of the largest error seen and max(error*W)/W_min (the 1/W growth extrapolated to the\n"
+    << " * tier's threshold W_min), plus one output step (" << g(b.output_step, 4) << " " << unit
     << "). Why sampling finds the worst case: the error is the\n"
     << " * input rounding (" << step_note << ") times the local slope of d, plus the\n"
     << " * rounding of memberships, weights and the final division; the slope is largest in the\n"
-    << " * narrowest sets, next to their centres, which the sample covers at every step offset.\n"
+    << " * narrowest sets, next to their centres, which the sample covers at every step offset; the\n"
+    << " * factor 2 covers the points between samples.\n"
     << " * It is measured, not proven: tests/precision_test.cpp checks it again on >= 10^5 other points.\n"
     << " * Inputs beyond the outer centres: the compensator is constant there in that input, so the\n"
     << " * bound over the sampled box holds for every finite input.\n";

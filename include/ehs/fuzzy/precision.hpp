@@ -167,7 +167,7 @@ std::vector<std::pair<double, double>> precision_sample_points(const TskCompensa
 /// The error where the firing strength is at least `min_strength` (precision_strength).
 struct PrecisionTier {
   double min_strength = 0;
-  double bound = 0;          ///< stated: 1.25 * measured + one output step
+  double bound = 0;          ///< stated: 2 * max(measured, max(err*W) / min_strength) + one output step
   double measured = 0;       ///< largest |d_variant - d_double| seen there
   double worst_e = 0, worst_de = 0;  ///< where
   std::size_t points = 0;

@@ -222,8 +222,8 @@ std::vector<Segment> make_segments(const std::vector<const Record*>& recs, doubl
   return out;
 }
 
-/// The autodiff cost of a segment, its Jet as wide as the parameters it differentiates (one
-/// pass of the trajectory per evaluation).
+/// The autodiff cost of a segment, its Jet exactly as wide as the parameters it differentiates
+/// (one pass of the trajectory per evaluation, no unused dual parts).
 template <int N>
 ceres::CostFunction* make_cost_n(const Model& m, const Segment& s, int p) {
   auto* cf = new ceres::DynamicAutoDiffCostFunction<SegmentCost, N>(new SegmentCost{&m, &s});
@@ -234,11 +234,89 @@ ceres::CostFunction* make_cost_n(const Model& m, const Segment& s, int p) {
 }
 ceres::CostFunction* make_cost(const Model& m, const Segment& s, int p, bool theta_constant) {
   const int n = (theta_constant ? 0 : p) + m.n_state();
-  if (n <= 4) return make_cost_n<4>(m, s, p);
-  if (n <= 8) return make_cost_n<8>(m, s, p);
-  if (n <= 12) return make_cost_n<12>(m, s, p);
-  return make_cost_n<16>(m, s, p);
+  switch (n) {
+    case 3: return make_cost_n<3>(m, s, p);
+    case 4: return make_cost_n<4>(m, s, p);
+    case 5: return make_cost_n<5>(m, s, p);
+    case 6: return make_cost_n<6>(m, s, p);
+    case 7: return make_cost_n<7>(m, s, p);
+    case 8: return make_cost_n<8>(m, s, p);
+    case 9: return make_cost_n<9>(m, s, p);
+    case 10: return make_cost_n<10>(m, s, p);
+    case 11: return make_cost_n<11>(m, s, p);
+    case 12: return make_cost_n<12>(m, s, p);
+    default: return make_cost_n<16>(m, s, p);
+  }
 }
+
+/// Every segment's residuals (and Jacobians) computed in parallel before Ceres asks for them
+/// (Ceres' EvaluationCallback); Ceres' own evaluation then copies them (CachedCost) on one
+/// thread. Each segment writes only its own buffers and Ceres sums them in its fixed order, so
+/// the solve is bit-identical for any thread count.
+class ParallelSegments : public ceres::EvaluationCallback {
+ public:
+  struct Entry {
+    std::unique_ptr<ceres::CostFunction> cost;
+    const double* blocks[2];
+    std::vector<double> r, j_theta, j_state;
+    bool ok = true;
+  };
+  ParallelSegments(int threads, bool theta_constant) : threads_(threads), theta_constant_(theta_constant) {}
+  Entry& add(ceres::CostFunction* cf, const double* theta, const double* state) {
+    entries_.push_back(std::make_unique<Entry>());
+    Entry& e = *entries_.back();
+    e.cost.reset(cf);
+    e.blocks[0] = theta;
+    e.blocks[1] = state;
+    e.r.resize(static_cast<std::size_t>(cf->num_residuals()));
+    return e;
+  }
+  void PrepareForEvaluation(bool jacobians, bool new_point) override {
+    if (!new_point && (have_jacobians_ || !jacobians)) return;
+    const int n = static_cast<int>(entries_.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(threads_, n)))
+    for (int k = 0; k < n; ++k) {
+      Entry& e = *entries_[static_cast<std::size_t>(k)];
+      double* jac[2] = {nullptr, nullptr};
+      if (jacobians) {
+        const auto& sizes = e.cost->parameter_block_sizes();
+        const auto nr = e.r.size();
+        if (!theta_constant_) e.j_theta.resize(nr * static_cast<std::size_t>(sizes[0])), jac[0] = e.j_theta.data();
+        e.j_state.resize(nr * static_cast<std::size_t>(sizes[1]));
+        jac[1] = e.j_state.data();
+      }
+      e.ok = e.cost->Evaluate(e.blocks, e.r.data(), jacobians ? jac : nullptr);
+    }
+    have_jacobians_ = jacobians;
+  }
+
+ private:
+  int threads_;
+  bool theta_constant_;
+  bool have_jacobians_ = false;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
+/// A residual block whose values ParallelSegments computed.
+class CachedCost : public ceres::CostFunction {
+ public:
+  explicit CachedCost(const ParallelSegments::Entry& e) : e_(e) {
+    set_num_residuals(e.cost->num_residuals());
+    *mutable_parameter_block_sizes() = e.cost->parameter_block_sizes();
+  }
+  bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
+    if (!e_.ok) return false;
+    std::copy(e_.r.begin(), e_.r.end(), residuals);
+    if (jacobians) {
+      if (jacobians[0]) std::copy(e_.j_theta.begin(), e_.j_theta.end(), jacobians[0]);
+      if (jacobians[1]) std::copy(e_.j_state.begin(), e_.j_state.end(), jacobians[1]);
+    }
+    return true;
+  }
+
+ private:
+  const ParallelSegments::Entry& e_;
+};
 
 struct SolveOutcome {
   double cost = 0;
@@ -247,16 +325,20 @@ struct SolveOutcome {
 
 /// Levenberg-Marquardt over theta (free unless `theta_fixed`) and every segment's state.
 SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segment>& segs, int max_iter,
-                   bool theta_fixed) {
-  ceres::Problem::Options po;
-  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
+                   bool theta_fixed, int threads = 1, double ftol = 1e-10) {
   std::vector<double> dummy(1, 0.0);  // all parameters held: a constant stand-in block
   std::vector<double>& th = theta.empty() ? dummy : theta;
   const int p = static_cast<int>(th.size());
+  const bool constant = theta_fixed || theta.empty();
+  ParallelSegments parallel(threads, constant);
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  po.evaluation_callback = &parallel;
+  ceres::Problem problem(po);
   problem.AddParameterBlock(th.data(), p);
   for (auto& s : segs) {
-    problem.AddResidualBlock(make_cost(m, s, p, theta_fixed || theta.empty()), nullptr, {th.data(), s.init.data()});
+    ParallelSegments::Entry& e = parallel.add(make_cost(m, s, p, constant), th.data(), s.init.data());
+    problem.AddResidualBlock(new CachedCost(e), nullptr, {th.data(), s.init.data()});
   }
   {
     if (theta_fixed || theta.empty()) {
@@ -274,12 +356,13 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
   so.max_num_iterations = max_iter;
-  so.num_threads = 1;  // deterministic: the starts run in parallel instead
-  so.function_tolerance = 1e-10;
+  so.num_threads = 1;  // the linear algebra on one thread (deterministic); the segments in parallel
+  so.function_tolerance = ftol;
   so.parameter_tolerance = 1e-10;
   so.gradient_tolerance = 1e-12;
 
   so.logging_type = ceres::SILENT;
+  if (const char* d = std::getenv("EHS_IDENTIFY_DEBUG"); d && d[0] == '2') so.minimizer_progress_to_stdout = true, so.logging_type = ceres::PER_MINIMIZER_ITERATION;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
   if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "[%zu segments, %s] %s\n", segs.size(), theta_fixed ? "states" : "joint", sum.BriefReport().c_str());
@@ -288,6 +371,11 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
 
 /// Every segment's state with the parameters held: independent small problems, each with its
 /// own trust region (solved together, the most nonlinear segment would set the pace of all).
+/// A warm start for the joint solve, which refines every state with the parameters: so at most
+/// kStateIterations each, to a relative cost change of 1e-7 (measured: the states of 1 s
+/// segments otherwise crawl for 50-150 iterations through a valley of the lightly damped mode
+/// that the joint solve crosses in a few).
+constexpr int kStateIterations = 40;
 int solve_states(const Model& m, const std::vector<double>& theta, std::vector<Segment>& segs, int max_iter,
                  int threads) {
   int iters = 0;
@@ -295,7 +383,7 @@ int solve_states(const Model& m, const std::vector<double>& theta, std::vector<S
   for (std::size_t k = 0; k < segs.size(); ++k) {
     std::vector<double> th = theta;
     std::vector<Segment> one(1, segs[k]);
-    iters += solve(m, th, one, max_iter, true).iterations;
+    iters += solve(m, th, one, std::min(max_iter, kStateIterations), true, 1, 1e-7).iterations;
     segs[k].init = one[0].init;
   }
   return iters;
@@ -327,29 +415,35 @@ void evaluate(const Model& m, const std::vector<double>& theta, const std::vecto
 /// The information matrix of theta with the segment states marginalised (Schur complement),
 /// in theta units, from the weighted Jacobian at the current point.
 Eigen::MatrixXd reduced_information(const Model& m, std::vector<double>& theta, std::vector<Segment>& segs,
-                                    double& rss, std::size_t& n_res) {
+                                    double& rss, std::size_t& n_res, int threads) {
   const int p = static_cast<int>(theta.size());
   const int ns = m.n_state();
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(p, p);
-  rss = 0;
-  n_res = 0;
-  for (auto& s : segs) {
-    SegmentCost sc{&m, &s};
+  const int n = static_cast<int>(segs.size());
+  // Each segment's Schur contribution on its own (in parallel), summed in segment order.
+  std::vector<Eigen::MatrixXd> part(segs.size());
+  std::vector<double> part_rss(segs.size(), 0.0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(threads, n)))
+  for (int k = 0; k < n; ++k) {
+    const Segment& s = segs[static_cast<std::size_t>(k)];
     const int nr = static_cast<int>((s.i1 - s.i0) * m.residuals_per_sample(*s.rec));
-    ceres::DynamicAutoDiffCostFunction<SegmentCost, 8> cf(new SegmentCost(sc));
-    cf.AddParameterBlock(p);
-    cf.AddParameterBlock(ns);
-    cf.SetNumResiduals(nr);
+    std::unique_ptr<ceres::CostFunction> cf(make_cost(m, s, p, false));
     std::vector<double> r(static_cast<std::size_t>(nr));
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jt(nr, p), Js(nr, ns);
     const double* params[2] = {theta.data(), s.init.data()};
     double* jac[2] = {Jt.data(), Js.data()};
-    cf.Evaluate(params, r.data(), jac);
-    for (double v : r) rss += v * v;
-    n_res += static_cast<std::size_t>(nr);
+    cf->Evaluate(params, r.data(), jac);
+    for (double v : r) part_rss[static_cast<std::size_t>(k)] += v * v;
     const Eigen::MatrixXd C = Js.transpose() * Js;
     const Eigen::MatrixXd B = Js.transpose() * Jt;
-    S += Jt.transpose() * Jt - B.transpose() * C.ldlt().solve(B);
+    part[static_cast<std::size_t>(k)] = Jt.transpose() * Jt - B.transpose() * C.ldlt().solve(B);
+  }
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(p, p);
+  rss = 0;
+  n_res = 0;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    S += part[k];
+    rss += part_rss[k];
+    n_res += (segs[k].i1 - segs[k].i0) * m.residuals_per_sample(*segs[k].rec);
   }
   return 0.5 * (S + S.transpose());
 }
@@ -469,11 +563,29 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
   std::vector<std::vector<Segment>> start_segs(static_cast<std::size_t>(o.starts), subset);
   std::vector<SolveOutcome> outcome(static_cast<std::size_t>(o.starts));
   const int threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(std::min(threads, o.starts))
-  for (int s = 0; s < o.starts; ++s) {
+  // Start 0 (the config's values) is solved to convergence; every other start is screened with
+  // kScreenIterations joint iterations and continued only when it is then within a factor 2 of
+  // the best cost so far (measured on far starts: a start that is orders of magnitude worse
+  // after 25 iterations never overtook; the screen cuts the 60 s benchmark's start phase 3x).
+  constexpr int kScreenIterations = 25;
+  constexpr double kSubsetTolerance = 1e-6;
+  for (int s = 0; s < o.starts; ++s) {  // one after the other, each over its segments in parallel
     const auto su = static_cast<std::size_t>(s);
-    const int it0 = solve_states(m, start_theta[su], start_segs[su], o.max_iterations, 1);
-    outcome[su] = solve(m, start_theta[su], start_segs[su], o.max_iterations, false);
+    const int it0 = solve_states(m, start_theta[su], start_segs[su], o.max_iterations, threads);
+    // The subset is a warm start for the joint solve on every segment: to a relative cost change
+    // of 1e-6 (measured: the last 1e-3 of the subset's cost took 60 % of its iterations).
+    if (s == 0) {
+      outcome[su] = solve(m, start_theta[su], start_segs[su], o.max_iterations, false, threads, kSubsetTolerance);
+    } else {
+      outcome[su] = solve(m, start_theta[su], start_segs[su], std::min(o.max_iterations, kScreenIterations), false, threads);
+      double best_cost = outcome[0].cost;
+      for (int q = 1; q < s; ++q) best_cost = std::min(best_cost, outcome[static_cast<std::size_t>(q)].cost);
+      if (outcome[su].cost < 2.0 * best_cost) {
+        const SolveOutcome more = solve(m, start_theta[su], start_segs[su], o.max_iterations, false, threads, kSubsetTolerance);
+        outcome[su].cost = more.cost;
+        outcome[su].iterations += more.iterations;
+      }
+    }
     outcome[su].iterations += it0;
   }
   int best = 0;
@@ -487,7 +599,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
   std::vector<Segment> segs = segs0;
   if (stride > 1 || subset.size() != segs0.size()) {
     res.iterations += solve_states(m, theta, segs, o.max_iterations, threads);
-    res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
+    res.iterations += solve(m, theta, segs, o.max_iterations, false, threads).iterations;
   } else {
     segs = start_segs[static_cast<std::size_t>(best)];
   }
@@ -502,7 +614,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
       m.sigma[c] = std::sqrt(ss[c] / static_cast<double>(cnt[c]));
       reweighted = reweighted || c > 0;
     }
-  if (reweighted) res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
+  if (reweighted) res.iterations += solve(m, theta, segs, o.max_iterations, false, threads).iterations;
 
   // Identifiability: fix what the data cannot determine, refit the rest, until all are.
   std::vector<ParameterEstimate> est(static_cast<std::size_t>(p_all));
@@ -522,7 +634,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     std::size_t nres = 0;
     const int p = static_cast<int>(theta.size());
     if (p == 0) break;
-    const Eigen::MatrixXd S = reduced_information(m, theta, segs, rss, nres);
+    const Eigen::MatrixXd S = reduced_information(m, theta, segs, rss, nres, threads);
     const double dof = static_cast<double>(nres) - p - static_cast<double>(segs.size()) * m.n_state();
     const double s2 = dof > 0 ? rss / dof : rss;
     int drop = -1;
@@ -571,7 +683,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     theta.erase(theta.begin() + drop);
     live.erase(live.begin() + drop);
     cov.resize(0, 0);
-    if (!theta.empty()) res.iterations += solve(m, theta, segs, o.max_iterations, false).iterations;
+    if (!theta.empty()) res.iterations += solve(m, theta, segs, o.max_iterations, false, threads).iterations;
   }
 
   // Estimates, standard errors, correlation.

@@ -117,6 +117,7 @@ add_library(ehs_report
   src/report/plots/convergence.cpp
   src/report/plots/tradeoff.cpp
   src/report/plots/switching.cpp
+  src/report/plots/identification.cpp
   src/report/document.cpp
   src/report/gnuplot.cpp
   src/report/export.cpp

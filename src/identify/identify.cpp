@@ -392,7 +392,8 @@ int solve_states(const Model& m, const std::vector<double>& theta, std::vector<S
 /// Raw (unweighted) residuals per channel and the model positions of every sample.
 void evaluate(const Model& m, const std::vector<double>& theta, const std::vector<Segment>& segs,
               std::array<double, 3>& sumsq, std::array<std::size_t, 3>& count,
-              std::vector<std::vector<double>>* model_x = nullptr) {
+              std::vector<std::vector<double>>* model_x = nullptr, std::vector<std::vector<double>>* model_v = nullptr,
+              std::vector<std::vector<double>>* model_pl = nullptr) {
   sumsq = {0, 0, 0};
   count = {0, 0, 0};
   const BasicPlantParams<double> p = m.params(theta.data());
@@ -408,6 +409,8 @@ void evaluate(const Model& m, const std::vector<double>& theta, const std::vecto
         sumsq[kPL] += e * e, ++count[kPL];
       }
       if (model_x) (*model_x)[k].push_back(X[0]);
+      if (model_v) (*model_v)[k].push_back(X[1]);
+      if (model_pl) (*model_pl)[k].push_back(plant_load_pressure(c, X));
     });
   }
 }
@@ -732,12 +735,14 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     }
     return out;
   };
-  auto traces = [&](const std::vector<Segment>& sg, const std::vector<std::vector<double>>& mx, const char* part) {
+  auto traces = [&](const std::vector<Segment>& sg, const std::vector<std::vector<double>>& mx,
+                    const std::vector<std::vector<double>>& mv, const std::vector<std::vector<double>>& mp,
+                    const char* part) {
     const Record* cur = nullptr;
     for (std::size_t k = 0; k < sg.size(); ++k) {
       if (sg[k].rec != cur) {
         cur = sg[k].rec;
-        res.traces.push_back({cur->file, part, {}, {}, {}});
+        res.traces.push_back({cur->file, part, {}, {}, {}, {}, {}, {}, {}});
       }
       FitTrace& tr = res.traces.back();
       const std::size_t step = std::max<std::size_t>(1, cur->size() / 2000);
@@ -746,24 +751,26 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
           tr.t.push_back(cur->t[i]);
           tr.x.push_back(cur->x[i]);
           tr.x_model.push_back(mx[k][i - sg[k].i0]);
+          if (!cur->v.empty()) tr.v.push_back(cur->v[i]), tr.v_model.push_back(mv[k][i - sg[k].i0]);
+          if (!cur->PL.empty()) tr.PL.push_back(cur->PL[i]), tr.PL_model.push_back(mp[k][i - sg[k].i0]);
         }
     }
   };
   {
-    std::vector<std::vector<double>> mx(segs.size());
-    evaluate(m, theta, segs, ss, cnt, &mx);
+    std::vector<std::vector<double>> mx(segs.size()), mv(segs.size()), mp(segs.size());
+    evaluate(m, theta, segs, ss, cnt, &mx, &mv, &mp);
     res.fit = channels(ss, cnt, fit_ptrs);
-    traces(segs, mx, "fit");
+    traces(segs, mx, mv, mp, "fit");
   }
   // Validation: the fitted plant held fixed, only the held-out segments' states estimated.
   if (!val_ptrs.empty()) {
     std::vector<Segment> vs = make_segments(val_ptrs, o.segment_s, fitted.u_max);
     std::vector<double> th = theta;
     solve_states(m, th, vs, o.max_iterations, threads);
-    std::vector<std::vector<double>> mx(vs.size());
-    evaluate(m, th, vs, ss, cnt, &mx);
+    std::vector<std::vector<double>> mx(vs.size()), mv(vs.size()), mp(vs.size());
+    evaluate(m, th, vs, ss, cnt, &mx, &mv, &mp);
     res.validation = channels(ss, cnt, val_ptrs);
-    traces(vs, mx, "validation");
+    traces(vs, mx, mv, mp, "validation");
   }
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
   return res;
@@ -806,7 +813,12 @@ nlohmann::json to_json(const IdentifyResult& r, const IdentifyOptions& o) {
     return a;
   };
   json traces = json::array();
-  for (const auto& t : r.traces) traces.push_back({{"file", t.file}, {"part", t.part}, {"t", t.t}, {"x", t.x}, {"x_model", t.x_model}});
+  for (const auto& t : r.traces) {
+    json j = {{"file", t.file}, {"part", t.part}, {"t", t.t}, {"x", t.x}, {"x_model", t.x_model}};
+    if (!t.v.empty()) j["v"] = t.v, j["v_model"] = t.v_model;
+    if (!t.PL.empty()) j["PL"] = t.PL, j["PL_model"] = t.PL_model;
+    traces.push_back(j);
+  }
   json cfg = to_json(r.fitted);
   // A robust sample over the identified uncertainty: estimate ± 2 standard errors, in bounds.
   json ranges = json::object();

@@ -146,6 +146,10 @@ double usat(const TraceRow& r, double umax);
 
 // ---------------------------------------------------------------- the plots (plots/<name>.cpp)
 
+/// Identification results: measured against fitted, and the residual, one figure per record part
+/// (at most kMaxIdentFigures; the section says when more were left out).
+constexpr std::size_t kMaxIdentFigures = 4;
+std::vector<Plot> identification_plots(const Input& in);
 Plot tracking_plot(const Input& in);
 Plot error_plot(const Input& in);
 Plot control_plot(const Input& in);

@@ -66,6 +66,8 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
       per_input[in.label].push_back(plots.size());
       plots.push_back(std::move(p));
     };
+    if (in.identified)
+      for (Plot& p : identification_plots(in)) add(std::move(p));
     add(tracking_plot(in));
     add(error_plot(in));
     add(control_plot(in));
@@ -189,6 +191,7 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
       if (!in.start_source.empty()) intro += " Start set: " + in.start_source + ".";
     }
     doc.paragraph(intro);
+    if (in.identified) identification_section(doc, in);
     if (in.tuned) optimisation_section(doc, in);
     sets_table(doc, in);
     for (const auto& n : in.notes) doc.paragraph(n);

@@ -33,11 +33,72 @@ double stored_mse(const json& doc, const std::string& key) {
   return doc[key]["metrics"]["mse"].get<double>();
 }
 
+namespace {
+
+/// The traces of an identification document, checked: one-line ConfigError naming the member.
+std::vector<IdentTrace> ident_traces(const json& id, const std::string& file) {
+  auto bad = [&](const std::string& where, const std::string& what) {
+    return ConfigError(file + ": identification." + where + ": " + what);
+  };
+  std::vector<IdentTrace> out;
+  if (!id.contains("traces")) return out;
+  if (!id["traces"].is_array()) throw bad("traces", "is not an array (expected the traces ehstune identify writes)");
+  for (std::size_t k = 0; k < id["traces"].size(); ++k) {
+    const json& t = id["traces"][k];
+    const std::string at = "traces[" + std::to_string(k) + "]";
+    if (!t.is_object()) throw bad(at, "is not an object (expected {file, part, t, x, x_model})");
+    IdentTrace tr;
+    tr.file = t.value("file", std::string("?"));
+    tr.part = t.value("part", std::string("fit"));
+    auto numbers = [&](const char* key, std::vector<double>& v, bool required) {
+      if (!t.contains(key)) {
+        if (required) throw bad(at + "." + key, "is missing (expected an array of numbers)");
+        return;
+      }
+      if (!t[key].is_array()) throw bad(at + "." + key, "is not an array (expected an array of numbers)");
+      for (std::size_t i = 0; i < t[key].size(); ++i) {
+        if (!t[key][i].is_number())
+          throw bad(at + "." + key + "[" + std::to_string(i) + "]", "is not a number (expected a finite number)");
+        v.push_back(t[key][i].get<double>());
+      }
+    };
+    numbers("t", tr.t, true);
+    numbers("x", tr.x, true);
+    numbers("x_model", tr.x_model, true);
+    numbers("v", tr.v, false);
+    numbers("v_model", tr.v_model, !tr.v.empty());
+    numbers("PL", tr.PL, false);
+    numbers("PL_model", tr.PL_model, !tr.PL.empty());
+    if (tr.t.size() < 2) throw bad(at + ".t", "has " + std::to_string(tr.t.size()) + " values (expected at least 2)");
+    for (std::size_t i = 1; i < tr.t.size(); ++i)
+      if (!(tr.t[i] > tr.t[i - 1]))
+        throw bad(at + ".t[" + std::to_string(i) + "]", "is " + fmtg(tr.t[i], 6) + " after " + fmtg(tr.t[i - 1], 6) +
+                                                            " (expected strictly increasing times)");
+    const std::pair<const char*, const std::vector<double>*> same[] = {
+        {"x", &tr.x}, {"x_model", &tr.x_model}, {"v", &tr.v}, {"v_model", &tr.v_model}, {"PL", &tr.PL}, {"PL_model", &tr.PL_model}};
+    for (const auto& [key, v] : same)
+      if (!v->empty() && v->size() != tr.t.size())
+        throw bad(at + "." + key, "has " + std::to_string(v->size()) + " values (expected " +
+                                      std::to_string(tr.t.size()) + ", as many as t)");
+    out.push_back(std::move(tr));
+  }
+  return out;
+}
+
+}  // namespace
+
 Input load_input(const std::string& file) {
   Input in;
   in.file = file;
   const json j = read_json_file(file);
   in.tuned = is_tuned_result(j);
+  if (j.is_object() && j.contains("identification") && j.contains("config")) {
+    in.identified = true;
+    in.ident = j["identification"];
+    if (!in.ident.is_object())
+      throw ConfigError(file + ": identification: is not an object (expected the document ehstune identify writes)");
+    in.ident_traces = ident_traces(in.ident, file);
+  }
   if (in.tuned) {
     in.doc = load_result(file);
     in.cfg = parse_config(in.doc, file);

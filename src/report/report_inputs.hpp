@@ -59,9 +59,18 @@ struct Variant {
   Metrics sim;
 };
 
+/// One record part of an identification result (`identification.traces[i]`), checked on load.
+struct IdentTrace {
+  std::string file, part;
+  std::vector<double> t, x, x_model, v, v_model, PL, PL_model;
+};
+
 struct Input {
   std::string file, label, name;
   bool tuned = false;
+  bool identified = false;        ///< an `ehstune identify` result document
+  json ident;                     ///< its "identification" member
+  std::vector<IdentTrace> ident_traces;
   json doc;
   Config cfg;
   std::vector<Variant> v;
@@ -97,6 +106,8 @@ Block table1(const std::vector<Input>& inputs);
 
 // ---------------------------------------------------------------- document sections (sections.cpp)
 
+/// An identification result: estimates, fit and validation residuals, correlation matrix.
+void identification_section(Document& doc, const Input& in);
 /// The MF sets of an input.
 void sets_table(Document& doc, const Input& in);
 /// What a tuned result optimised.

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "ehs/config/enum_names.hpp"
+#include "plot.hpp"
 #include "report_inputs.hpp"
 
 namespace ehs::report {
@@ -129,8 +131,100 @@ void optimisation_section(Document& doc, const Input& in) {
 
 std::string inputs_kind(const Input& in) {
   std::string ctrl = family_name(family_of(in.cfg));
+  if (in.identified) return "identification result (fitted config), " + ctrl + (in.cfg.fuzzy ? set_suffix(*in.cfg.fuzzy) : "");
   if (!in.tuned) return "config, " + ctrl + (in.cfg.fuzzy ? set_suffix(*in.cfg.fuzzy) : "");
   return "tuned result, " + ctrl + set_suffix(*in.cfg.fuzzy);
+}
+
+namespace {
+std::string fixed3(double v) {
+  if (!std::isfinite(v)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return std::string(b) == "-0.000" ? "0.000" : b;
+}
+}  // namespace
+
+void identification_section(Document& doc, const Input& in) {
+  const json& id = in.ident;
+  auto num = [](const json& j, const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
+  };
+  auto str = [](const json& j, const char* key, const std::string& dflt) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : dflt;
+  };
+  doc.heading(3, "Identification");
+  std::string intro = "`ehstune identify` fitted the plant of this config to measured records";
+  if (id.contains("segment_s") && id["segment_s"].is_number())
+    intro += " (multiple shooting over " + fmtg(num(id, "segment_s"), 4) + " s segments";
+  if (id.contains("segments") && id["segments"].is_number()) intro += ", " + fmtg(num(id, "segments"), 6) + " of them";
+  intro += id.contains("segment_s") ? ")" : "";
+  if (id.contains("starts") && id["starts"].is_number())
+    intro += ", from " + fmtg(num(id, "starts"), 3) + " start(s), best start " + fmtg(num(id, "best_start"), 3);
+  intro += ". Standard errors are Gauss-Newton (segment states marginalised, scaled by the residual variance); a "
+           "parameter the data do not determine is flagged not identifiable and held at its start value.";
+  doc.paragraph(intro);
+  std::vector<std::vector<std::string>> rows;
+  if (id.contains("parameters") && id["parameters"].is_array())
+    for (const json& p : id["parameters"]) {
+      if (!p.is_object()) continue;
+      const bool ok = p.value("identifiable", false);
+      const double est = num(p, "estimate"), se = num(p, "std_error");
+      std::string flag = ok ? "yes" : "no: " + str(p, "note", "not identifiable");
+      if (ok && p.value("at_bound", false)) flag += " (at a bound)";
+      rows.push_back({str(p, "name", "?"), str(p, "unit", ""), fmtg(num(p, "start"), 6), fmtg(est, 6),
+                      ok ? fmtg(se, 3) : "–", ok && est != 0 ? fmt_pct(se / std::fabs(est)) : "–", flag});
+    }
+  doc.table({"parameter", "unit", "start", "estimate", "std error", "relative", "identifiable"}, rows);
+
+  auto fits = [&](const char* key) {
+    std::vector<std::vector<std::string>> r;
+    if (id.contains(key) && id[key].is_object())
+      for (const auto& [ch, f] : id[key].items()) {
+        if (!f.is_object()) continue;
+        r.push_back({ch, fmtg(num(f, "rms"), 4) + " " + str(f, "unit", ""), fmtg(num(f, "percent_of_signal"), 3) + " %",
+                     fmtg(num(f, "signal_rms"), 4) + " " + str(f, "unit", ""), fmtg(num(f, "samples"), 9)});
+      }
+    return r;
+  };
+  std::vector<std::vector<std::string>> fr;
+  for (auto r : fits("fit")) fr.push_back({"fit", r[0], r[1], r[2], r[3], r[4]});
+  std::string source;
+  if (id.contains("validation_source") && id["validation_source"].is_array())
+    for (const auto& s : id["validation_source"])
+      if (s.is_string()) source += (source.empty() ? "" : "; ") + s.get<std::string>();
+  for (auto r : fits("validation")) fr.push_back({"validation (held out)", r[0], r[1], r[2], r[3], r[4]});
+  doc.paragraph("Residuals (model - measured) per channel: on the fitted data and on held-out data" +
+                (source.empty() ? std::string(" (none)") : " (" + source + "), with the fitted plant held and only the "
+                                                           "segment states estimated") +
+                ". A fit at the noise floor has a residual RMS equal to the measurement noise, and the same on the "
+                "held-out part.");
+  doc.table({"data", "channel", "residual RMS", "% of signal", "signal RMS", "samples"}, fr);
+
+  if (id.contains("correlation") && id["correlation"].is_object()) {
+    const json& c = id["correlation"];
+    std::vector<std::string> names;
+    if (c.contains("names") && c["names"].is_array())
+      for (const auto& n : c["names"]) names.push_back(n.is_string() ? n.get<std::string>() : "?");
+    if (!names.empty() && c.contains("matrix") && c["matrix"].is_array()) {
+      std::vector<std::string> head{"correlation"};
+      for (std::size_t i = 0; i < names.size(); ++i) head.push_back(std::to_string(i + 1));
+      std::vector<std::vector<std::string>> cr;
+      for (std::size_t i = 0; i < names.size() && i < c["matrix"].size(); ++i) {
+        std::vector<std::string> row{std::to_string(i + 1) + " " + names[i]};
+        const json& mr = c["matrix"][i];
+        for (std::size_t k = 0; k < names.size(); ++k)
+          row.push_back(mr.is_array() && k < mr.size() && mr[k].is_number() ? fixed3(mr[k].get<double>()) : "–");
+        cr.push_back(row);
+      }
+      doc.paragraph("Correlation matrix of the identifiable parameters' estimates (columns numbered as the rows); "
+                    "|r| near 1 means the data determine mainly a combination of the two.");
+      doc.table(head, cr);
+    }
+  }
+  if (in.ident_traces.size() > kMaxIdentFigures)
+    doc.paragraph("The identification result holds " + std::to_string(in.ident_traces.size()) +
+                  " record parts; the first " + std::to_string(kMaxIdentFigures) + " are plotted.");
 }
 
 }  // namespace ehs::report

@@ -79,10 +79,12 @@ struct ChannelFit {
   double percent() const { return signal_rms > 0 ? 100.0 * rms / signal_rms : 0.0; }
 };
 
-/// Measured and fitted position of one record part (decimated for plots).
+/// Measured and fitted signals of one record part (every k-th sample, about 2000 per record, for
+/// plots); v and PL (and their model values) only where the record has them.
 struct FitTrace {
   std::string file, part;      ///< part: "fit" or "validation"
   std::vector<double> t, x, x_model;
+  std::vector<double> v, v_model, PL, PL_model;
 };
 
 struct IdentifyResult {

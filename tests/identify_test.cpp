@@ -4,14 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include <sys/stat.h>
 
 #include "cli_util.hpp"
 #include "ehs/config/config.hpp"
+#include "ehs/core/format.hpp"
 #include "ehs/identify/identify.hpp"
+#include "ehs/report/report.hpp"
 #include "ehs/sim/simulator.hpp"
 
 namespace {
@@ -326,6 +331,110 @@ TEST(IdentifyCli, SpecialFilesAreRefusedAtOnceAndLeftAlone) {
   EXPECT_NE(b.err.find("--out: fifo: is a FIFO"), std::string::npos) << b.err;
   EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
+TEST(Identify, ResultIsBitIdenticalForAnyThreadCount) {
+  // The segments are evaluated in parallel (an EvaluationCallback) and Ceres sums them on one
+  // thread: 1 and 2 threads give the same estimates, standard errors and residuals to the bit.
+  const Config start = config_of(start_json(rig_json(6.0)));
+  const Record r = record_of(config_of(rig_json(6.0)), 1e-5, 21);
+  IdentifyOptions o;
+  o.free = {"kv", "beta", "coulomb_friction_N"};
+  o.starts = 2;
+  o.threads = 1;
+  const IdentifyResult a = identify(start, {r}, {}, o);
+  o.threads = 2;
+  const IdentifyResult b = identify(start, {r}, {}, o);
+  ASSERT_EQ(a.parameters.size(), b.parameters.size());
+  auto same_bits = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+    EXPECT_TRUE(same_bits(a.parameters[i].estimate, b.parameters[i].estimate)) << a.parameters[i].name;
+    EXPECT_TRUE(same_bits(a.parameters[i].std_error, b.parameters[i].std_error)) << a.parameters[i].name;  // NaN when not identifiable
+  }
+  EXPECT_EQ(a.fit[0].rms, b.fit[0].rms);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.start_costs, b.start_costs);
+  EXPECT_GT(std::fabs(a.parameters[0].estimate - 3.9e-6), 1e-7) << "the fit moved from its start";
+}
+
+std::string slurp_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(IdentifyReport, ShowsEstimatesResidualsCorrelationAndMeasuredAgainstFitted) {
+  // `ehstune report` on an identify result: the estimates with their standard errors as stored,
+  // the fit and held-out residuals, the correlation matrix, and figures of measured against
+  // fitted position and velocity (the record has a velocity channel) with the residual.
+  TempDir tmp;
+  const Config truth = config_of(rig_json(6.0));
+  Record r = record_of(truth, 1e-5, 4);
+  {
+    std::vector<TraceRow> rows;
+    simulate_trace(truth.spec, nullptr, rows);
+    Gauss n(99);
+    for (const auto& row : rows) r.v.push_back(row.dx + 1e-4 * n());
+  }
+  IdentifyOptions o;
+  o.free = {"kv", "beta", "coulomb_friction_N"};
+  o.starts = 1;
+  o.threads = 2;
+  const IdentifyResult res = identify(truth, {r}, {}, o);
+  nlohmann::json doc = to_json(res, o);
+  const auto file = tmp.path() / "fit.json";
+  ehs_test::spit(file, doc.dump(1));
+  ReportOptions ro;
+  ro.gnuplot = true;
+  write_report({file.string()}, (tmp.path() / "rep").string(), ro);
+  const std::string md = slurp_file(tmp.path() / "rep" / "report.md");
+  ASSERT_NE(md.find("### Identification"), std::string::npos);
+  for (const auto& p : res.parameters) {
+    const std::string row = "| " + p.name + " | " + p.unit + " | " + format_g(p.start, 6) + " | " + format_g(p.estimate, 6) +
+                            " | " + format_g(p.std_error, 3) + " | ";
+    EXPECT_NE(md.find(row), std::string::npos) << row;
+  }
+  ASSERT_EQ(res.fit.size(), 2u) << "x and v";
+  EXPECT_NE(md.find("| fit | x | " + format_g(res.fit[0].rms, 4) + " m | "), std::string::npos);
+  EXPECT_NE(md.find("| fit | v | " + format_g(res.fit[1].rms, 4) + " m/s | "), std::string::npos);
+  ASSERT_FALSE(res.validation.empty());
+  EXPECT_NE(md.find("| validation (held out) | x | " + format_g(res.validation[0].rms, 4) + " m | "), std::string::npos);
+  char corr[64];
+  std::snprintf(corr, sizeof corr, "| 1 kv | 1.000 | %.3f |", res.correlation[0][1]);
+  EXPECT_NE(md.find(corr), std::string::npos) << corr;
+  // The figures: fit and validation part, each measured vs fitted x and v, and the residual in um.
+  const auto rep = tmp.path() / "rep";
+  for (int k : {1, 2}) {
+    const auto png = rep / ("identification_fit_" + std::to_string(k) + ".png");
+    ASSERT_TRUE(std::filesystem::is_regular_file(png)) << png;
+    EXPECT_GT(std::filesystem::file_size(png), 10000u);
+    const std::string dat = slurp_file(rep / ("identification_fit_" + std::to_string(k) + ".dat"));
+    EXPECT_NE(dat.find("# velocity v measured"), std::string::npos);
+    EXPECT_NE(dat.find("# velocity v fitted model"), std::string::npos);
+    // The first residual point is (x - x_model) of the first stored sample, in um.
+    const auto& tr = res.traces[static_cast<std::size_t>(k - 1)];
+    const std::size_t at = dat.find("# residual x - x_model\n");
+    ASSERT_NE(at, std::string::npos);
+    std::istringstream line(dat.substr(at + 23));
+    double t = 0, y = 0;
+    line >> t >> y;
+    EXPECT_DOUBLE_EQ(t, std::stod(format_g(tr.t[0], 7)));
+    EXPECT_NEAR(y, 1e6 * (tr.x[0] - tr.x_model[0]), 1e-6 * std::fabs(1e6 * (tr.x[0] - tr.x_model[0])) + 1e-9);
+  }
+  EXPECT_LE(std::filesystem::file_size(rep / "report.html"), 1000000u) << "at most 1 MB per input";
+  // A malformed trace is one line naming the member.
+  doc["identification"]["traces"][0]["x_model"].erase(0);
+  ehs_test::spit(file, doc.dump(1));
+  try {
+    write_report({file.string()}, (tmp.path() / "rep2").string());
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("fit.json: identification.traces[0].x_model: has "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("as many as t)"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -336,10 +336,11 @@ TEST(IdentifyCli, SpecialFilesAreRefusedAtOnceAndLeftAlone) {
 TEST(Identify, ResultIsBitIdenticalForAnyThreadCount) {
   // The segments are evaluated in parallel (an EvaluationCallback) and Ceres sums them on one
   // thread: 1 and 2 threads give the same estimates, standard errors and residuals to the bit.
-  const Config start = config_of(start_json(rig_json(6.0)));
-  const Record r = record_of(config_of(rig_json(6.0)), 1e-5, 21);
+  // (Small, so it also runs under the sanitizers, where the parallel path matters most.)
+  const Config start = config_of(start_json(rig_json(3.0)));
+  const Record r = record_of(config_of(rig_json(3.0)), 1e-5, 21);
   IdentifyOptions o;
-  o.free = {"kv", "beta", "coulomb_friction_N"};
+  o.free = {"kv", "beta"};
   o.starts = 2;
   o.threads = 1;
   const IdentifyResult a = identify(start, {r}, {}, o);

@@ -17,6 +17,17 @@
 #include "ehs/core/format.hpp"
 #include "ehs/plant/plant.hpp"
 
+// The trajectory loop with every call inlined into it: GCC at -O2 (and -O3) keeps the
+// ceres::Jet operators out of line, each returning its 11 doubles through memory; flattened,
+// the 60 s / 6-parameter benchmark takes 6.9 s of CPU instead of 10.3 s (one thread, same
+// load), with bit-identical results (-ffp-contract=off, no fast-math). It costs compile time
+// (identify.cpp ~5 min at load 6), so the sanitizer build, where speed is not the point, skips it.
+#if defined(__SANITIZE_ADDRESS__)
+#define EHS_IDENTIFY_FLATTEN
+#else
+#define EHS_IDENTIFY_FLATTEN [[gnu::flatten]]
+#endif
+
 namespace ehs {
 
 // --- the parameter table ---
@@ -118,7 +129,7 @@ struct Model {
 
   /// Integrates segment s with parameters p from state `init`; calls out(i, X, c) at every sample (c: the coefficients of p).
   template <class T, class Out>
-  void run(const Segment& s, const BasicPlantParams<T>& p, const T* init, Out&& out) const {
+  EHS_IDENTIFY_FLATTEN void run(const Segment& s, const BasicPlantParams<T>& p, const T* init, Out&& out) const {
     using std::exp;
     const BasicPlantCoefficients<T> c = coefficients(p, friction);
     PlantState<T> X{init[0], init[1], init[2]};

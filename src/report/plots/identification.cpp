@@ -43,12 +43,12 @@ std::vector<Plot> identification_plots(const Input& in) {
     std::vector<double> res(tr.x.size());
     for (std::size_t i = 0; i < tr.x.size(); ++i) res[i] = tr.x[i] - tr.x_model[i];
     const int panels = 2 + (tr.v.empty() ? 0 : 1) + (tr.PL.empty() ? 0 : 1);
-    p.height = 300 + 220 * panels;
+    p.height = 300 + 240 * panels;
     const double t0 = tr.t.front(), t1 = tr.t.back();
     std::string body = std::string(kPrologue) + "set xrange [" + gp(t0) + ":" + gp(t1) + "]\n" +
                        "set multiplot layout " + std::to_string(panels) + ",1 title " +
                        gq("Identification (" + tr.part + "): " + tr.file + " (" + in.label + ")") + "\n" +
-                       "unset xlabel\nset key top right\n";
+                       "unset xlabel\nset key below horizontal\n";
     auto measured_vs_model = [&](const std::string& what, const std::string& unit, const std::vector<double>& y,
                                  const std::vector<double>& ym, double scale) {
       const std::vector<Series> ss{{what + " measured", "#7f7f7f", series_of(tr, y, scale), 2.2, 1},

@@ -7,7 +7,24 @@
 # symbol could stand in for the baseline copy everywhere, and crash a CPU without that
 # instruction set. Usage: scripts/check-lane-symbols.sh BUILD_DIR. Prints the offenders and
 # exits 1 if there are any.
+# `check-lane-symbols.sh --O0 SOURCE_DIR CXX` first compiles the three kernels at -O0 (what a
+# Debug build does, where nothing is inlined unless forced) into a temporary folder and checks
+# those objects: the kernels must not call a baseline inline function even there.
 set -euo pipefail
+if [ "${1:-}" = "--O0" ]; then
+  src="${2:?usage: check-lane-symbols.sh --O0 SOURCE_DIR CXX}" cxx="${3:?usage: check-lane-symbols.sh --O0 SOURCE_DIR CXX}"
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+  mkdir -p "$tmp/ehs.dir"
+  for isa in sse2 avx2 avx512; do
+    flags=(-Wno-psabi)
+    [ "$isa" = avx2 ] && flags+=(-mavx2)
+    [ "$isa" = avx512 ] && flags+=(-mavx512f)
+    "$cxx" -O0 -std=c++20 -ffp-contract=off -fopenmp -DEHS_LANES_X86 "${flags[@]}" -I"$src/include" \
+      -c "$src/src/sim/lane_kernel_${isa}.cpp" -o "$tmp/ehs.dir/lane_kernel_${isa}.cpp.o"
+  done
+  set -- "$tmp"
+fi
 build="${1:?usage: check-lane-symbols.sh BUILD_DIR}"
 status=0
 checked=0

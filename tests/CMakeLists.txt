@@ -20,4 +20,7 @@ gtest_discover_tests(ehs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   add_test(NAME LaneKernels.DefineOnlyTheirOwnSymbols
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-lane-symbols.sh ${PROJECT_BINARY_DIR})
+  # The same at -O0 (a Debug build), whatever this build's own optimisation level.
+  add_test(NAME LaneKernels.DefineOnlyTheirOwnSymbolsAtO0
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-lane-symbols.sh --O0 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
 endif()

@@ -13,6 +13,7 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   JsonReader r(j, file, root);
   Config c;
   c.file = file;
+  c.root = root;
   c.name = r.string("name", "");
   r.accept("description");
   c.spec.plant = parse_plant(r.object("plant"));

@@ -233,8 +233,8 @@ std::vector<Segment> make_segments(const std::vector<const Record*>& recs, doubl
   return out;
 }
 
-/// The autodiff cost of a segment, its Jet exactly as wide as the parameters it differentiates
-/// (one pass of the trajectory per evaluation, no unused dual parts).
+/// The autodiff cost of a segment, its Jet at least as wide as the parameters it differentiates
+/// (one pass of the trajectory per evaluation).
 template <int N>
 ceres::CostFunction* make_cost_n(const Model& m, const Segment& s, int p) {
   auto* cf = new ceres::DynamicAutoDiffCostFunction<SegmentCost, N>(new SegmentCost{&m, &s});
@@ -244,20 +244,24 @@ ceres::CostFunction* make_cost_n(const Model& m, const Segment& s, int p) {
   return cf;
 }
 ceres::CostFunction* make_cost(const Model& m, const Segment& s, int p, bool theta_constant) {
+  // Each width is one more instantiation of the whole trajectory (flattened: minutes of compile
+  // time each), so n rounds up to the next of a few: the state alone (3, or 4 with the valve's
+  // spool) and the cases of the tests and the benchmark (2, 5 and 6 free parameters with the
+  // 4-state valve plant). The sanitizer build keeps three (its compile time is CI's longest step).
+  // A wider Jet only adds zero dual parts: values and derivatives are the same for any width.
   const int n = (theta_constant ? 0 : p) + m.n_state();
-  switch (n) {
-    case 3: return make_cost_n<3>(m, s, p);
-    case 4: return make_cost_n<4>(m, s, p);
-    case 5: return make_cost_n<5>(m, s, p);
-    case 6: return make_cost_n<6>(m, s, p);
-    case 7: return make_cost_n<7>(m, s, p);
-    case 8: return make_cost_n<8>(m, s, p);
-    case 9: return make_cost_n<9>(m, s, p);
-    case 10: return make_cost_n<10>(m, s, p);
-    case 11: return make_cost_n<11>(m, s, p);
-    case 12: return make_cost_n<12>(m, s, p);
-    default: return make_cost_n<16>(m, s, p);
-  }
+#if defined(__SANITIZE_ADDRESS__)
+  if (n <= 4) return make_cost_n<4>(m, s, p);
+  if (n <= 10) return make_cost_n<10>(m, s, p);
+  return make_cost_n<16>(m, s, p);
+#else
+  if (n <= 3) return make_cost_n<3>(m, s, p);
+  if (n <= 4) return make_cost_n<4>(m, s, p);
+  if (n <= 6) return make_cost_n<6>(m, s, p);
+  if (n <= 9) return make_cost_n<9>(m, s, p);
+  if (n <= 10) return make_cost_n<10>(m, s, p);
+  return make_cost_n<16>(m, s, p);
+#endif
 }
 
 /// Every segment's residuals (and Jacobians) computed in parallel before Ceres asks for them

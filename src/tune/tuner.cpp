@@ -179,7 +179,7 @@ void check_tunable(const Config& c, const std::string& method) {
   // The search evaluates in lanes (double) and Ceres differentiates a Jet compensator; a
   // quantized one is piecewise constant. The precision is for simulating and exporting a result.
   if (c.fuzzy->precision != Precision::f64)
-    throw ConfigError(c.file + ": /fuzzy/precision: is \"" + name_of(c.fuzzy->precision) +
+    throw ConfigError(c.file + ": " + c.root + "/fuzzy/precision: is \"" + name_of(c.fuzzy->precision) +
                       "\" (expected \"double\" to tune; set it on the tuned result to simulate that variant)");
   const bool ceres = m->library == MethodLibrary::ceres;
   if (ceres && c.tuning.w_chattering > 0)

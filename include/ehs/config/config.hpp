@@ -28,6 +28,7 @@ struct NamedSpec {
 
 struct Config {
   std::string file;                   ///< where it was read from (for messages)
+  std::string root;                   ///< JSON path of the config in that file ("/config" in a tuned result)
   std::string name;                   ///< optional display name
   SimSpec spec;                       ///< plant, model, controller, trajectory, simulation
   std::optional<FuzzySpec> fuzzy;     ///< absent = no compensation

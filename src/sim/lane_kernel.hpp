@@ -46,11 +46,11 @@ struct alignas(64) LaneFuzzy {
 /// One batch, resolved by simulate_lanes(). Lanes n.. are parked copies of lane 0.
 struct LaneBatch {
   int n = 0;
-  const SimSpec* spec[kLaneWidth];
+  const SimSpec* spec[kLaneWidth]{};
   LoopCoefficients<double> coef[kLaneWidth];  ///< their flags (plant terms) agree across lanes
-  const SimTables* tab[kLaneWidth];           ///< fitting tables or null
+  const SimTables* tab[kLaneWidth]{};         ///< fitting tables or null
   const SimTables* shared = nullptr;          ///< the table every lane reads, if one does
-  const TskCompensator<double>* scalar_tsk[kLaneWidth];  ///< compensators outside `fuzzy` (else null)
+  const TskCompensator<double>* scalar_tsk[kLaneWidth]{};  ///< compensators outside `fuzzy` (else null)
   bool any_scalar_tsk = false;
   LaneFuzzy fuzzy;
   // Set by resolve_timing() (lanes.cpp) from lane 0 and the tables, so that the kernels call no

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ inline std::string cell(const nlohmann::json& v, int prec = 5) {
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
   return "–";
 }
+
+inline std::string cell(const std::optional<double>& v, int prec = 5) { return v ? g(*v, prec) : cell(nlohmann::json()); }
 
 inline std::string relative_to(const std::string& file, const std::string& dir) {
   std::error_code ec;

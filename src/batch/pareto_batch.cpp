@@ -1,9 +1,11 @@
 #include "ehs/batch/pareto_batch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "batch_text.hpp"
+#include "ehs/config/json_reader.hpp"
 #include "ehs/eval/evaluator.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/eval/parameterization.hpp"
@@ -90,68 +92,199 @@ std::vector<bool> non_dominated(const std::vector<std::pair<double, double>>& pt
   return front;
 }
 
-nlohmann::json pareto_json(const ParetoPlan& p, const BatchReport& r) {
+namespace {
+
+std::optional<double> opt_number(const nlohmann::json& res, const char* pointer) {
+  const nlohmann::json v = number_at(res, pointer);
+  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
+}
+
+template <class T>
+nlohmann::json or_null(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+constexpr const char* kExpectedPareto = ", as `ehstune pareto` writes it";
+
+const nlohmann::json& member(JsonReader& r, const char* k, const std::string& expected) {
+  if (!r.has(k)) r.fail_missing(k, expected + kExpectedPareto);
+  return r.raw(k);
+}
+std::string req_string(JsonReader& r, const char* k) {
+  const nlohmann::json& v = member(r, k, "a string");
+  if (!v.is_string()) r.fail(k, "is " + json_type_name(v) + " (expected a string" + kExpectedPareto + ")");
+  return v.get<std::string>();
+}
+/// A number; null reads as NaN (a NaN is written as null).
+double req_number(JsonReader& r, const char* k) {
+  const nlohmann::json& v = member(r, k, "a number");
+  if (v.is_null()) return NAN;
+  if (!v.is_number()) r.fail(k, "is " + json_type_name(v) + " (expected a number" + kExpectedPareto + ")");
+  return v.get<double>();
+}
+std::optional<double> number_or_null(JsonReader& r, const char* k) {
+  const nlohmann::json& v = member(r, k, "a number or null");
+  if (v.is_null()) return std::nullopt;
+  return req_number(r, k);
+}
+bool req_bool(JsonReader& r, const char* k) {
+  member(r, k, "true or false");
+  return r.boolean(k, false);
+}
+long long req_integer(JsonReader& r, const char* k, long long lo, long long hi) {
+  const nlohmann::json& v = member(r, k, "an integer");
+  if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+    r.fail(k, "is " + (v.is_number() ? v.dump() : json_type_name(v)) + " (expected an integer from " + std::to_string(lo) +
+                  " to " + std::to_string(hi) + kExpectedPareto + ")");
+  return v.get<long long>();
+}
+
+}  // namespace
+
+ParetoDocument pareto_document(const ParetoPlan& p, const BatchReport& r) {
   const Batch& b = p.batch;
+  ParetoDocument d;
   std::vector<std::pair<double, double>> pts;
+  d.complete = true;
   for (std::size_t i = 0; i < b.jobs.size(); ++i) {
     const nlohmann::json& res = i < r.jobs.size() ? r.jobs[i].result : nlohmann::json();
-    const auto mse = number_at(res, "/tuned/metrics/mse"), ch = number_at(res, "/tuned/metrics/chattering");
-    pts.push_back({mse.is_number() ? mse.get<double>() : NAN, ch.is_number() ? ch.get<double>() : NAN});
+    ParetoPoint pt;
+    pt.job = b.jobs[i].name;
+    pt.w = p.weights[i];
+    pt.mse = opt_number(res, "/tuned/metrics/mse");
+    pt.chattering = opt_number(res, "/tuned/metrics/chattering");
+    pt.effort = opt_number(res, "/tuned/metrics/effort");
+    pt.objective = opt_number(res, "/tuned/objective");
+    const nlohmann::json* c = at(res, "/complete");
+    pt.complete = c && c->is_boolean() && c->get<bool>();
+    d.complete &= pt.complete;
+    if (res.is_object()) pt.file = relative_to(r.jobs[i].file, b.out_dir);
+    pts.push_back({pt.mse.value_or(NAN), pt.chattering.value_or(NAN)});
+    d.points.push_back(std::move(pt));
   }
   const std::vector<bool> front = non_dominated(pts);
-  nlohmann::json points = nlohmann::json::array();
-  bool all_complete = true;
-  for (std::size_t i = 0; i < b.jobs.size(); ++i) {
-    const nlohmann::json& res = i < r.jobs.size() ? r.jobs[i].result : nlohmann::json();
-    const nlohmann::json* c = at(res, "/complete");
-    const bool complete = c && c->is_boolean() && c->get<bool>();
-    all_complete &= complete;
-    points.push_back({{"job", b.jobs[i].name},
-                      {"w", p.weights[i]},
-                      {"mse", number_at(res, "/tuned/metrics/mse")},
-                      {"chattering", number_at(res, "/tuned/metrics/chattering")},
-                      {"effort", number_at(res, "/tuned/metrics/effort")},
-                      {"objective", number_at(res, "/tuned/objective")},
-                      {"complete", complete},
-                      {"file", res.is_object() ? nlohmann::json(relative_to(r.jobs[i].file, b.out_dir))
-                                               : nlohmann::json(nullptr)},
-                      {"on_front", static_cast<bool>(front[i])}});
-  }
+  for (std::size_t i = 0; i < d.points.size(); ++i) d.points[i].on_front = front[i];
   const ParetoOptions& o = p.options;
-  return {{"config", p.config_file},
-          {"method", o.method},
-          {"seed", o.seed},
-          {"starts", o.starts},
-          {"max_evals", o.max_evals},
-          {"w_max", p.w_max},
-          {"w_max_source", p.w_max_derived ? "10 * MSE / chattering of the start point" : "--w-max"},
-          {"start", {{"mse", p.start_mse}, {"chattering", p.start_chattering}}},
-          {"complete", all_complete},
+  d.config = p.config_file;
+  d.method = o.method;
+  d.seed = o.seed;
+  d.starts = o.starts;
+  d.max_evals = o.max_evals;
+  d.w_max = p.w_max;
+  d.w_max_source = p.w_max_derived ? "10 * MSE / chattering of the start point" : "--w-max";
+  d.start_mse = p.start_mse;
+  d.start_chattering = p.start_chattering;
+  return d;
+}
+
+nlohmann::json to_json(const ParetoDocument& d) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& pt : d.points)
+    points.push_back({{"job", pt.job},
+                      {"w", pt.w},
+                      {"mse", or_null(pt.mse)},
+                      {"chattering", or_null(pt.chattering)},
+                      {"effort", or_null(pt.effort)},
+                      {"objective", or_null(pt.objective)},
+                      {"complete", pt.complete},
+                      {"file", or_null(pt.file)},
+                      {"on_front", pt.on_front}});
+  return {{"config", d.config},
+          {"method", d.method},
+          {"seed", d.seed},
+          {"starts", d.starts},
+          {"max_evals", d.max_evals},
+          {"w_max", d.w_max},
+          {"w_max_source", d.w_max_source},
+          {"start", {{"mse", d.start_mse}, {"chattering", d.start_chattering}}},
+          {"complete", d.complete},
           {"points", points}};
 }
 
-std::string pareto_markdown(const nlohmann::json& pj) {
-  std::string s = "# Pareto front: " + pj.value("config", std::string("?")) + ", " + pj.value("method", std::string("?")) +
-                  "\n\nMSE against chattering for " + std::to_string(pj["points"].size()) +
-                  " weights w of the chattering term (w_max " + cell(pj["w_max"]) + "; start point: MSE " +
-                  cell(pj["start"]["mse"]) + " m², chattering " + cell(pj["start"]["chattering"]) +
+ParetoDocument pareto_document_from_json(const nlohmann::json& j, const std::string& file) {
+  JsonReader r(j, file, "");
+  ParetoDocument d;
+  d.config = req_string(r, "config");
+  d.method = req_string(r, "method");
+  member(r, "seed", "an unsigned integer");
+  d.seed = r.unsigned_integer("seed", 0);
+  d.starts = static_cast<int>(req_integer(r, "starts", 1, 1000000));
+  d.max_evals = static_cast<int>(req_integer(r, "max_evals", 0, 2147483647));
+  d.w_max = req_number(r, "w_max");
+  d.w_max_source = req_string(r, "w_max_source");
+  member(r, "start", "an object");
+  JsonReader st = r.object("start");
+  d.start_mse = req_number(st, "mse");
+  d.start_chattering = req_number(st, "chattering");
+  st.finish();
+  d.complete = req_bool(r, "complete");
+  const nlohmann::json& pts = member(r, "points", "an array");
+  if (!pts.is_array()) r.fail("points", "is " + json_type_name(pts) + " (expected an array" + kExpectedPareto + ")");
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    JsonReader q(pts[i], file, "/points/" + std::to_string(i));
+    ParetoPoint pt;
+    pt.job = req_string(q, "job");
+    pt.w = req_number(q, "w");
+    pt.mse = number_or_null(q, "mse");
+    pt.chattering = number_or_null(q, "chattering");
+    pt.effort = number_or_null(q, "effort");
+    pt.objective = number_or_null(q, "objective");
+    pt.complete = req_bool(q, "complete");
+    const nlohmann::json& f = member(q, "file", "a string or null");
+    if (!f.is_null() && !f.is_string()) q.fail("file", "is " + json_type_name(f) + " (expected a string or null" + kExpectedPareto + ")");
+    if (f.is_string()) pt.file = f.get<std::string>();
+    pt.on_front = req_bool(q, "on_front");
+    q.finish();
+    d.points.push_back(std::move(pt));
+  }
+  r.finish();
+  return d;
+}
+
+void to_json(nlohmann::json& j, const ParetoDocument& d) { j = to_json(d); }
+void from_json(const nlohmann::json& j, ParetoDocument& d) { d = pareto_document_from_json(j); }
+
+std::string ParetoDocument::brief_report() const {
+  std::size_t on = 0;
+  double mse_lo = INFINITY, mse_hi = -INFINITY, ch_lo = INFINITY, ch_hi = -INFINITY;
+  for (const auto& pt : points) {
+    if (!pt.on_front || !pt.mse || !pt.chattering) continue;
+    ++on;
+    mse_lo = std::min(mse_lo, *pt.mse), mse_hi = std::max(mse_hi, *pt.mse);
+    ch_lo = std::min(ch_lo, *pt.chattering), ch_hi = std::max(ch_hi, *pt.chattering);
+  }
+  std::string s = "pareto: " + config + ", " + method + ": " + std::to_string(points.size()) + " weights, " +
+                  std::to_string(on) + " on the front, " + (complete ? "complete" : "INCOMPLETE") + "\n";
+  s += on ? "front: MSE " + g(mse_lo) + " to " + g(mse_hi) + " m², chattering " + g(ch_lo) + " to " + g(ch_hi) + " V/s\n"
+          : std::string("front: empty (no job has a finite result)\n");
+  return s;
+}
+
+nlohmann::json pareto_json(const ParetoPlan& p, const BatchReport& r) { return to_json(pareto_document(p, r)); }
+
+std::string pareto_markdown(const ParetoDocument& d) {
+  std::string s = "# Pareto front: " + d.config + ", " + d.method + "\n\nMSE against chattering for " +
+                  std::to_string(d.points.size()) + " weights w of the chattering term (w_max " + g(d.w_max, 5) +
+                  "; start point: MSE " + g(d.start_mse, 5) + " m², chattering " + g(d.start_chattering, 5) +
                   " V/s). On the front: not dominated in (MSE, chattering).\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const auto& pt : pj["points"])
-    rows.push_back({cell(pt["w"], 4), cell(pt["mse"]), cell(pt["chattering"]), cell(pt["effort"]), cell(pt["objective"]),
-                    pt["on_front"].get<bool>() ? "yes" : "", pt["complete"].get<bool>() ? "yes" : "no", cell(pt["file"])});
+  for (const auto& pt : d.points)
+    rows.push_back({g(pt.w, 4), cell(pt.mse), cell(pt.chattering), cell(pt.effort), cell(pt.objective),
+                    pt.on_front ? "yes" : "", pt.complete ? "yes" : "no", pt.file ? *pt.file : cell(nlohmann::json())});
   s += markdown_table({"w (m² per V/s)", "MSE (m²)", "chattering (V/s)", "effort (V²)", "objective", "on front",
                        "complete", "file"},
                       rows);
   return s;
 }
 
+std::string pareto_markdown(const nlohmann::json& pj) { return pareto_markdown(pareto_document_from_json(pj)); }
+
 std::pair<std::string, std::string> write_pareto(const ParetoPlan& p, const BatchReport& r) {
-  const nlohmann::json pj = pareto_json(p, r);
+  const ParetoDocument d = pareto_document(p, r);
   const std::string fj = (fs::path(p.batch.out_dir) / "pareto.json").string();
   const std::string fm = (fs::path(p.batch.out_dir) / "pareto.md").string();
-  write_file_atomic(fj, pj.dump(2) + "\n");
-  write_file_atomic(fm, pareto_markdown(pj));
+  write_file_atomic(fj, to_json(d).dump(2) + "\n");
+  write_file_atomic(fm, pareto_markdown(d));
   return {fj, fm};
 }
 

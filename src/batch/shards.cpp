@@ -55,7 +55,7 @@ BatchReport merge_batch(const Batch& b) {
   // Errors that earlier runs recorded in their summaries (a failed job writes no output): the
   // shards' and a previous summary.json (a plain or MPI run), read before it is rewritten. An
   // entry counts only for the same job: name, config file, method, seed and starts.
-  std::map<std::string, nlohmann::json> recorded_errors;
+  std::map<std::string, BatchSummaryEntry> recorded_errors;
   std::error_code ec;
   if (fs::is_directory(b.out_dir, ec)) {
     std::vector<fs::path> files;
@@ -66,24 +66,29 @@ BatchReport merge_batch(const Batch& b) {
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
+      nlohmann::json list;
       try {
-        const nlohmann::json list = read_json_file(f.string());
-        for (const auto& e : list)
-          if (e.is_object() && e.value("status", "") == "failed" && e.contains("error") && e["error"].is_string())
-            recorded_errors[e.value("job", "")] = e;
+        list = read_json_file(f.string());
       } catch (const std::exception&) {
-        // a damaged summary only loses its error messages
+        continue;  // a damaged summary only loses its error messages
+      }
+      if (!list.is_array()) continue;
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        try {
+          BatchSummaryEntry e = batch_summary_entry_from_json(list[k], f.string(), "/" + std::to_string(k));
+          if (e.status == JobStatus::failed) recorded_errors[e.job] = std::move(e);
+        } catch (const std::exception&) {
+          // a damaged entry only loses its error message
+        }
       }
     }
   }
   auto recorded_error = [&](const BatchJob& job) -> std::string {
     const auto it = recorded_errors.find(job.name);
     if (it == recorded_errors.end()) return "";
-    const nlohmann::json& e = it->second;
-    if (e.value("config", "") != job.config_file || e.value("method", "") != job.method || !e.contains("seed") ||
-        e["seed"] != job.seed || !e.contains("starts") || e["starts"] != job.starts)
-      return "";
-    return e["error"].get<std::string>();
+    const BatchSummaryEntry& e = it->second;
+    if (e.config != job.config_file || e.method != job.method || e.seed != job.seed || e.starts != job.starts) return "";
+    return e.error.value_or("");
   };
   for (std::size_t i = 0; i < b.jobs.size(); ++i) {
     const BatchJob& job = b.jobs[i];

@@ -41,13 +41,13 @@ std::string sweep_out(const SweepArgs& a) {
 /// Writes the document, prints the summary; exit 1 when every sample diverged.
 int finish_sweep(const SweepArgs& a, const ehs::SweepPlan& plan, const std::vector<ehs::Metrics>& ms,
                  const std::string& out, const std::string& how) {
-  const nlohmann::json doc = ehs::sweep_json(plan, ms);
-  ehs::write_sweep(out, doc);
+  const ehs::SweepResult r = ehs::sweep_result(plan, ms);
+  ehs::write_sweep(out, r);
   if (!a.quiet) {
-    std::cout << ehs::sweep_summary(doc);
+    std::cout << ehs::sweep_summary(r);
     std::printf("wrote %s (%s)\n", out.c_str(), how.c_str());
   }
-  if (doc["diverged"]["count"].get<std::size_t>() == plan.samples) {
+  if (r.diverged.size() == plan.samples) {
     std::fprintf(stderr, "ehstune: error: %s: every sweep sample diverged\n", a.config.c_str());
     return 1;
   }

@@ -26,13 +26,14 @@ constexpr const char* kPercentileDefinition =
 /// The metrics the document describes: member, JSON name, label with unit.
 struct MetricField {
   double Metrics::*member;
+  SampleStats SweepStatistics::*stats;
   const char* name;
   const char* label;
 };
-constexpr MetricField kFields[] = {{&Metrics::mse, "mse", "mse (m²)"},
-                                   {&Metrics::max_abs_e, "max_abs_e", "max |e| (m)"},
-                                   {&Metrics::chattering, "chattering", "chattering (V/s)"},
-                                   {&Metrics::effort, "effort", "effort (V²)"}};
+constexpr MetricField kFields[] = {{&Metrics::mse, &SweepStatistics::mse, "mse", "mse (m²)"},
+                                   {&Metrics::max_abs_e, &SweepStatistics::max_abs_e, "max_abs_e", "max |e| (m)"},
+                                   {&Metrics::chattering, &SweepStatistics::chattering, "chattering", "chattering (V/s)"},
+                                   {&Metrics::effort, &SweepStatistics::effort, "effort", "effort (V²)"}};
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -221,70 +222,257 @@ nlohmann::json to_json(const SampleStats& s) {
           {"max", v(s.max)}};
 }
 
-nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<Metrics>& ms) {
-  if (ms.size() != plan.samples) throw std::invalid_argument("sweep_json: expected one Metrics per sample");
+SweepResult sweep_result(const SweepPlan& plan, const std::vector<Metrics>& ms) {
+  if (ms.size() != plan.samples) throw std::invalid_argument("sweep_result: expected one Metrics per sample");
   const std::size_t dims = plan.ranges.size();
   auto values = [&](std::size_t i) {
-    nlohmann::json a = nlohmann::json::array();
-    for (std::size_t d = 0; d < dims; ++d) a.push_back(plan.value(i, d));
-    return a;
+    SweepValues v;
+    for (std::size_t d = 0; d < dims; ++d) v.push_back(plan.value(i, d));
+    return v;
   };
-  nlohmann::json doc;
-  doc["tool"] = {{"name", "ehstune"}, {"version", EHS_VERSION}};
-  doc["kind"] = "sweep";
-  doc["config_file"] = plan.config_file;
-  doc["config_hash"] = plan.config_hash;
-  doc["name"] = plan.config.name.empty() ? std::filesystem::path(plan.config_file).stem().string() : plan.config.name;
-  doc["compensator"] = plan.config.fuzzy ? std::string("fuzzy ") + name_of(plan.config.fuzzy->rules) : "none";
-  doc["sampling"] = "latin-hypercube";
-  doc["samples"] = plan.samples;
-  doc["seed"] = plan.seed;
-  doc["ranges_source"] = plan.ranges_source;
-  nlohmann::json rs = nlohmann::json::array();
-  for (const auto& r : plan.ranges)
-    rs.push_back({{"key", r.key}, {"range", r.written}, {"nominal", r.nominal}, {"lo", r.lo}, {"hi", r.hi}});
-  doc["ranges"] = rs;
-  doc["percentiles"] = kPercentileDefinition;
-  doc["units"] = {{"mse", "m^2"}, {"max_abs_e", "m"}, {"chattering", "V/s"}, {"effort", "V^2"}};
+  SweepResult r;
+  r.tool_version = EHS_VERSION;
+  r.config_file = plan.config_file;
+  r.config_hash = plan.config_hash;
+  r.name = plan.config.name.empty() ? std::filesystem::path(plan.config_file).stem().string() : plan.config.name;
+  r.compensator = plan.config.fuzzy ? std::string("fuzzy ") + name_of(plan.config.fuzzy->rules) : "none";
+  r.samples = plan.samples;
+  r.seed = plan.seed;
+  r.ranges_source = plan.ranges_source;
+  for (const auto& q : plan.ranges) r.ranges.push_back({q.key, q.written, q.nominal, q.lo, q.hi});
+  r.percentiles = kPercentileDefinition;
+  r.units = {{"mse", "m^2"}, {"max_abs_e", "m"}, {"chattering", "V/s"}, {"effort", "V^2"}};
 
-  std::vector<std::size_t> diverged;
   std::size_t worst = ms.size();
   for (std::size_t i = 0; i < ms.size(); ++i) {
     if (ms[i].diverged) {
-      diverged.push_back(i);
+      r.diverged.push_back({i, values(i), ms[i].diverged_at_s});
     } else if (std::isfinite(ms[i].mse) && (worst == ms.size() || ms[i].mse > ms[worst].mse)) {
       worst = i;
     }
   }
-  nlohmann::json stats;
   for (const auto& f : kFields) {
     std::vector<double> v;
     v.reserve(ms.size());
     for (const auto& m : ms)
       if (!m.diverged && std::isfinite(m.*f.member)) v.push_back(m.*f.member);
-    stats[f.name] = to_json(describe(std::move(v)));
+    r.statistics.*f.stats = describe(std::move(v));
   }
+  if (worst < ms.size()) r.worst = SweepWorst{worst, values(worst), ms[worst]};
+  r.per_sample.reserve(ms.size());
+  for (std::size_t i = 0; i < ms.size(); ++i)
+    r.per_sample.push_back({i, values(i), ms[i].diverged ? NAN : ms[i].mse, ms[i].diverged});
+  return r;
+}
+
+nlohmann::json to_json(const SweepResult& r) {
+  nlohmann::json doc;
+  doc["tool"] = {{"name", r.tool_name}, {"version", r.tool_version}};
+  doc["kind"] = "sweep";
+  doc["config_file"] = r.config_file;
+  doc["config_hash"] = r.config_hash;
+  doc["name"] = r.name;
+  doc["compensator"] = r.compensator;
+  doc["sampling"] = r.sampling;
+  doc["samples"] = r.samples;
+  doc["seed"] = r.seed;
+  doc["ranges_source"] = r.ranges_source;
+  nlohmann::json rs = nlohmann::json::array();
+  for (const auto& q : r.ranges)
+    rs.push_back({{"key", q.key}, {"range", q.range}, {"nominal", q.nominal}, {"lo", q.lo}, {"hi", q.hi}});
+  doc["ranges"] = rs;
+  doc["percentiles"] = r.percentiles;
+  doc["units"] = r.units;
+  nlohmann::json stats;
+  for (const auto& f : kFields) stats[f.name] = to_json(r.statistics.*f.stats);
   doc["statistics"] = stats;
-  if (worst < ms.size()) {
+  if (r.worst) {
     nlohmann::json named;
-    for (std::size_t d = 0; d < dims; ++d) named[plan.ranges[d].key] = plan.value(worst, d);
-    doc["worst"] = {{"index", worst}, {"values", named}, {"metrics", to_json(ms[worst])}};
+    for (std::size_t d = 0; d < r.ranges.size() && d < r.worst->values.size(); ++d)
+      named[r.ranges[d].key] = r.worst->values[d];
+    doc["worst"] = {{"index", r.worst->index}, {"values", named}, {"metrics", to_json(r.worst->metrics)}};
   } else {
     doc["worst"] = nullptr;
   }
   nlohmann::json dl = nlohmann::json::array();
-  for (std::size_t i : diverged) dl.push_back({{"index", i}, {"values", values(i)}, {"diverged_at_s", ms[i].diverged_at_s}});
-  doc["diverged"] = {{"count", diverged.size()}, {"samples", dl}};
+  for (const auto& d : r.diverged) dl.push_back({{"index", d.index}, {"values", d.values}, {"diverged_at_s", d.diverged_at_s}});
+  doc["diverged"] = {{"count", r.diverged.size()}, {"samples", dl}};
   nlohmann::json per = nlohmann::json::array();
-  for (std::size_t i = 0; i < ms.size(); ++i)
-    per.push_back({{"index", i},
-                   {"values", values(i)},
-                   {"mse", ms[i].diverged ? nlohmann::json(nullptr) : finite_or_null(ms[i].mse)},
-                   {"diverged", ms[i].diverged}});
+  for (const auto& p : r.per_sample)
+    per.push_back({{"index", p.index}, {"values", p.values}, {"mse", finite_or_null(p.mse)}, {"diverged", p.diverged}});
   doc["per_sample"] = std::move(per);
   null_non_finite(doc);
   return doc;
 }
+
+nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<Metrics>& ms) { return to_json(sweep_result(plan, ms)); }
+
+namespace {
+
+// --- reading: every member checked, a wrong document is a ConfigError naming the JSON path ---
+
+constexpr const char* kExpectedDoc = " (expected the JSON that `ehstune sweep` writes)";
+
+class DocReader {
+ public:
+  DocReader(const nlohmann::json& j, const std::string& file, std::string path) : j_(j), file_(file), path_(std::move(path)) {}
+  bool has(const char* k) const { return j_.is_object() && j_.contains(k); }
+  DocReader at(const std::string& k) const {
+    if (!j_.is_object()) fail("", "is " + json_type_name(j_) + ", not an object");
+    if (!j_.contains(k)) fail(k, "missing");
+    return {j_.at(k), file_, path_ + "/" + pointer_escape(k)};
+  }
+  DocReader at(std::size_t i) const { return {j_.at(i), file_, path_ + "/" + std::to_string(i)}; }
+  std::size_t size() const {
+    if (!j_.is_array()) fail("", "is " + json_type_name(j_) + ", not an array");
+    return j_.size();
+  }
+  /// A number; null reads as NaN (the writer's non-finite value).
+  double num() const {
+    if (j_.is_null()) return NAN;
+    if (!j_.is_number()) fail("", "is " + json_type_name(j_) + ", not a number");
+    return j_.get<double>();
+  }
+  double num(const char* k) const { return at(k).num(); }
+  std::size_t index(const char* k) const { return at(k).index(); }
+  std::size_t index() const {
+    if (!j_.is_number_unsigned() && !(j_.is_number_integer() && j_.get<std::int64_t>() >= 0))
+      fail("", "is " + json_type_name(j_) + ", not a whole number");
+    return j_.get<std::size_t>();
+  }
+  bool boolean(const char* k) const {
+    const DocReader v = at(k);
+    if (!v.j_.is_boolean()) v.fail("", "is " + json_type_name(v.j_) + ", not true or false");
+    return v.j_.get<bool>();
+  }
+  std::string str(const char* k) const { return at(k).str(); }
+  std::string str() const {
+    if (!j_.is_string()) fail("", "is " + json_type_name(j_) + ", not a string");
+    return j_.get<std::string>();
+  }
+  /// A sample's values: one number per range.
+  SweepValues values(std::size_t dims) const {
+    if (size() != dims) fail("", "has " + std::to_string(j_.size()) + " values, not one per range (" + std::to_string(dims) + ")");
+    SweepValues v;
+    for (std::size_t d = 0; d < dims; ++d) v.push_back(at(d).number_value());
+    return v;
+  }
+  nlohmann::json number_value() const {
+    if (!j_.is_number()) fail("", "is " + json_type_name(j_) + ", not a number");
+    return j_;
+  }
+  const nlohmann::json& raw() const { return j_; }
+  [[noreturn]] void fail(const std::string& k, const std::string& what) const {
+    throw ConfigError(file_ + ": " + (path_.empty() && k.empty() ? std::string("/") : path_) +
+                      (k.empty() ? "" : "/" + pointer_escape(k)) + ": " + what + kExpectedDoc);
+  }
+
+ private:
+  const nlohmann::json& j_;
+  const std::string& file_;
+  std::string path_;
+};
+
+SampleStats read_stats(const DocReader& r) {
+  SampleStats s;
+  s.n = r.index("n");
+  double SampleStats::*members[] = {&SampleStats::mean, &SampleStats::std, &SampleStats::min, &SampleStats::p5,
+                                    &SampleStats::p25,  &SampleStats::p50, &SampleStats::p75, &SampleStats::p95,
+                                    &SampleStats::p99,  &SampleStats::max};
+  const char* names[] = {"mean", "std", "min", "p5", "p25", "p50", "p75", "p95", "p99", "max"};
+  for (std::size_t k = 0; k < 10; ++k) {
+    const double v = r.num(names[k]);
+    if (s.n == 0 && !std::isnan(v)) r.at(names[k]).fail("", "is a number while n is 0, not null");
+    s.*members[k] = s.n == 0 ? 0.0 : v;
+  }
+  return s;
+}
+
+Metrics read_metrics(const DocReader& r) {
+  Metrics m;
+  m.mse = r.num("mse");
+  m.rmse = r.num("rmse");
+  m.std_x = r.num("std_x");
+  m.max_abs_e = r.num("max_abs_e");
+  m.iae = r.num("iae");
+  m.effort = r.num("effort");
+  m.chattering = r.num("chattering");
+  m.max_abs_u = r.num("max_abs_u");
+  m.samples = r.index("samples");
+  m.diverged = r.boolean("diverged");
+  if (m.diverged) m.diverged_at_s = r.num("diverged_at_s");
+  return m;
+}
+
+}  // namespace
+
+SweepResult sweep_result_from_json(const nlohmann::json& j, const std::string& file) {
+  const DocReader r(j, file, "");
+  SweepResult s;
+  const DocReader tool = r.at("tool");
+  s.tool_name = tool.str("name");
+  s.tool_version = tool.str("version");
+  if (r.str("kind") != "sweep") r.at("kind").fail("", "is \"" + one_line(r.str("kind")) + "\", not \"sweep\"");
+  s.config_file = r.str("config_file");
+  s.config_hash = r.str("config_hash");
+  s.name = r.str("name");
+  s.compensator = r.str("compensator");
+  s.sampling = r.str("sampling");
+  s.samples = r.index("samples");
+  {
+    const DocReader v = r.at("seed");
+    if (!v.raw().is_number_unsigned() && !(v.raw().is_number_integer() && v.raw().get<std::int64_t>() >= 0))
+      v.fail("", "is " + json_type_name(v.raw()) + ", not a whole number");
+    s.seed = v.raw().get<std::uint64_t>();
+  }
+  s.ranges_source = r.str("ranges_source");
+  const DocReader rs = r.at("ranges");
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    const DocReader q = rs.at(i);
+    SweepRangeInfo info{q.str("key"), q.at("range").raw(), q.num("nominal"), q.num("lo"), q.num("hi")};
+    if (!info.range.is_string() && !info.range.is_array())
+      q.at("range").fail("", "is " + json_type_name(info.range) + ", not a range (\"±5%\" or [lo, hi])");
+    s.ranges.push_back(std::move(info));
+  }
+  const std::size_t dims = s.ranges.size();
+  s.percentiles = r.str("percentiles");
+  const DocReader units = r.at("units");
+  if (!units.raw().is_object()) units.fail("", "is " + json_type_name(units.raw()) + ", not an object");
+  for (auto it = units.raw().begin(); it != units.raw().end(); ++it) s.units[it.key()] = units.str(it.key().c_str());
+  const DocReader st = r.at("statistics");
+  for (const auto& f : kFields) s.statistics.*f.stats = read_stats(st.at(f.name));
+  const DocReader w = r.at("worst");
+  if (!w.raw().is_null()) {
+    SweepWorst worst;
+    worst.index = w.index("index");
+    const DocReader named = w.at("values");
+    for (const auto& q : s.ranges) worst.values.push_back(named.at(q.key).number_value());
+    if (named.raw().size() != dims)
+      named.fail("", "has " + std::to_string(named.raw().size()) + " values, not one per range (" + std::to_string(dims) + ")");
+    worst.metrics = read_metrics(w.at("metrics"));
+    s.worst = std::move(worst);
+  }
+  const DocReader dv = r.at("diverged");
+  const DocReader dl = dv.at("samples");
+  for (std::size_t i = 0; i < dl.size(); ++i) {
+    const DocReader d = dl.at(i);
+    s.diverged.push_back({d.index("index"), d.at("values").values(dims), d.num("diverged_at_s")});
+  }
+  if (dv.index("count") != s.diverged.size())
+    dv.at("count").fail("", "is " + std::to_string(dv.index("count")) + ", not the number of samples listed (" +
+                                std::to_string(s.diverged.size()) + ")");
+  const DocReader per = r.at("per_sample");
+  for (std::size_t i = 0; i < per.size(); ++i) {
+    const DocReader p = per.at(i);
+    s.per_sample.push_back({p.index("index"), p.at("values").values(dims), p.num("mse"), p.boolean("diverged")});
+  }
+  if (s.per_sample.size() != s.samples)
+    per.fail("", "has " + std::to_string(s.per_sample.size()) + " samples, not \"samples\" (" + std::to_string(s.samples) + ")");
+  return s;
+}
+
+void to_json(nlohmann::json& j, const SweepResult& r) { j = to_json(r); }
+void from_json(const nlohmann::json& j, SweepResult& r) { r = sweep_result_from_json(j); }
 
 namespace {
 
@@ -297,26 +485,50 @@ std::size_t width_of(const std::string& s) {
 
 std::string pad(const std::string& s, std::size_t w) { return s + std::string(w > width_of(s) ? w - width_of(s) : 0, ' '); }
 
+std::string num(double v) { return std::isfinite(v) ? format_g(v, 4) : "–"; }
 std::string num(const nlohmann::json& v) { return v.is_number() ? format_g(v.get<double>(), 4) : "–"; }
+
+/// A statistic as the document holds it: null when there are no values or it is not finite.
+double stat(const SampleStats& st, const char* col) {
+  if (st.n == 0) return NAN;
+  const std::string c = col;
+  return c == "mean" ? st.mean : c == "std" ? st.std : c == "min" ? st.min : c == "p5" ? st.p5 : c == "p25" ? st.p25
+         : c == "p50" ? st.p50 : c == "p75" ? st.p75 : c == "p95" ? st.p95 : c == "p99" ? st.p99 : st.max;
+}
+
+std::string named_values(const SweepResult& r, const SweepValues& v) {
+  std::string s;
+  for (std::size_t d = 0; d < r.ranges.size(); ++d)
+    s += std::string(d ? ", " : "") + r.ranges[d].key + " = " + num(d < v.size() ? v[d] : nlohmann::json());
+  return s;
+}
 
 }  // namespace
 
-std::string sweep_summary(const nlohmann::json& doc) {
-  std::string s = "sweep: " + doc.value("name", std::string()) + " (" + doc.value("config_file", std::string()) + ", " +
-                  doc.value("compensator", std::string()) + "): " + std::to_string(doc.value("samples", 0ul)) +
-                  " Latin-hypercube samples, seed " + std::to_string(doc.value("seed", 0ull)) + "\n";
+std::string SweepResult::brief_report() const {
+  const SampleStats& m = statistics.mse;
+  std::string s = "sweep: " + name + ": " + std::to_string(samples) + " samples, " + std::to_string(diverged.size()) +
+                  " diverged; mse p50 " + num(stat(m, "p50")) + " m², p95 " + num(stat(m, "p95")) + " m², max " +
+                  num(stat(m, "max")) + " m²\n";
+  s += worst ? "worst MSE: sample " + std::to_string(worst->index) + " (" + named_values(*this, worst->values) + ")\n"
+             : std::string("worst MSE: none (every sample diverged)\n");
+  return s;
+}
+
+std::string sweep_summary(const SweepResult& r) {
+  std::string s = "sweep: " + r.name + " (" + r.config_file + ", " + r.compensator + "): " + std::to_string(r.samples) +
+                  " Latin-hypercube samples, seed " + std::to_string(r.seed) + "\n";
   s += "ranges:";
   bool first = true;
-  for (const auto& r : doc["ranges"]) {
-    s += std::string(first ? " " : ", ") + r["key"].get<std::string>() + " " +
-         (r["range"].is_string() ? r["range"].get<std::string>() + " = " : std::string()) + "[" + num(r["lo"]) + ", " +
-         num(r["hi"]) + "]";
+  for (const auto& q : r.ranges) {
+    s += std::string(first ? " " : ", ") + q.key + " " +
+         (q.range.is_string() ? q.range.get<std::string>() + " = " : std::string()) + "[" + num(q.lo) + ", " +
+         num(q.hi) + "]";
     first = false;
   }
   s += "\n";
-  const auto& dv = doc["diverged"];
-  s += "diverged: " + std::to_string(dv["count"].get<std::size_t>()) + " of " +
-       std::to_string(doc.value("samples", 0ul)) + " (left out of the statistics)\n";
+  s += "diverged: " + std::to_string(r.diverged.size()) + " of " + std::to_string(r.samples) +
+       " (left out of the statistics)\n";
   const char* cols[] = {"mean", "std", "min", "p5", "p25", "p50", "p75", "p95", "p99", "max"};
   auto row = [&](const std::string& label, auto&& cell) {
     std::string line = pad(label, 17);
@@ -325,17 +537,10 @@ std::string sweep_summary(const nlohmann::json& doc) {
     s += line + "\n";
   };
   row("", [](const char* c) { return std::string(c); });
-  for (const auto& f : kFields) row(f.label, [&](const char* c) { return num(doc["statistics"][f.name][c]); });
-  const auto& w = doc["worst"];
-  if (w.is_object()) {
-    s += "worst MSE: sample " + std::to_string(w["index"].get<std::size_t>()) + " (";
-    first = true;
-    for (const auto& r : doc["ranges"]) {
-      const std::string key = r["key"].get<std::string>();
-      s += std::string(first ? "" : ", ") + key + " = " + num(w["values"].value(key, nlohmann::json()));
-      first = false;
-    }
-    s += "): mse " + num(w["metrics"]["mse"]) + " m², max |e| " + num(w["metrics"]["max_abs_e"]) + " m\n";
+  for (const auto& f : kFields) row(f.label, [&](const char* c) { return num(stat(r.statistics.*f.stats, c)); });
+  if (r.worst) {
+    s += "worst MSE: sample " + std::to_string(r.worst->index) + " (" + named_values(r, r.worst->values) +
+         "): mse " + num(r.worst->metrics.mse) + " m², max |e| " + num(r.worst->metrics.max_abs_e) + " m\n";
   } else {
     s += "worst MSE: none (every sample diverged)\n";
   }
@@ -343,9 +548,13 @@ std::string sweep_summary(const nlohmann::json& doc) {
   return s;
 }
 
+std::string sweep_summary(const nlohmann::json& doc) { return sweep_summary(sweep_result_from_json(doc)); }
+
 std::string default_sweep_out(const std::string& config_file) {
   return "results/sweep/" + std::filesystem::path(config_file).stem().string() + ".json";
 }
+
+void write_sweep(const std::string& path, const SweepResult& r) { write_sweep(path, to_json(r)); }
 
 void write_sweep(const std::string& path, const nlohmann::json& doc) {
   // Indented, with one line per sample: readable and a tenth of the size of a fully indented array.

@@ -18,7 +18,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -81,14 +83,84 @@ double percentile_sorted(std::span<const double> sorted, double p);
 SampleStats describe(std::vector<double> values);
 nlohmann::json to_json(const SampleStats& s);
 
-/// The sweep document (README "Sweep"); `metrics` holds every sample, in order. Deterministic:
-/// no timing, no thread count, no NaN or infinity (null instead).
+/// One range of the sweep document: the key and the range as written, the config's own value
+/// and the interval sampled.
+struct SweepRangeInfo {
+  std::string key;
+  nlohmann::json range;  ///< as written: "±5%" or [lo, hi]
+  double nominal = 0, lo = 0, hi = 0;
+};
+
+/// A sample's values, one per range in the order of SweepResult::ranges, as the override held
+/// them: a number (an unsigned integer for integer keys, so kept as the JSON number it was).
+using SweepValues = std::vector<nlohmann::json>;
+
+struct SweepStatistics {
+  SampleStats mse, max_abs_e, chattering, effort;  ///< m^2, m, V/s, V^2; diverged samples left out
+};
+struct SweepWorst {
+  std::size_t index = 0;
+  SweepValues values;  ///< written as an object keyed by the range keys
+  Metrics metrics;
+};
+struct SweepDivergedSample {
+  std::size_t index = 0;
+  SweepValues values;
+  double diverged_at_s = 0;  ///< null
+};
+struct SweepSample {
+  std::size_t index = 0;
+  SweepValues values;
+  double mse = 0;  ///< m^2; NaN (null) when it diverged or is not finite
+  bool diverged = false;
+};
+
+/// The sweep document (README "Sweep") as a type, after Ceres' Solver::Summary. A number that
+/// is not finite is written as null and read back as NaN.
+struct SweepResult {
+  std::string tool_name = "ehstune", tool_version;
+  std::string config_file, config_hash;
+  std::string name;         ///< the config's name, else its file's stem
+  std::string compensator;  ///< "fuzzy <rules>" or "none"
+  std::string sampling = "latin-hypercube";
+  std::size_t samples = 0;
+  std::uint64_t seed = 0;
+  std::string ranges_source;
+  std::vector<SweepRangeInfo> ranges;
+  std::string percentiles;                    ///< the definition of the percentiles, in words
+  std::map<std::string, std::string> units;   ///< metric -> unit
+  SweepStatistics statistics;
+  std::optional<SweepWorst> worst;            ///< highest MSE of the samples that did not diverge
+  std::vector<SweepDivergedSample> diverged;  ///< written with its count
+  std::vector<SweepSample> per_sample;        ///< every sample, in order
+
+  /// Two lines: "sweep: NAME: N samples, D diverged; mse p50 X m², p95 Y m², max Z m²" and the
+  /// worst sample's index and values.
+  std::string brief_report() const;
+};
+
+/// The sweep result of `plan` from every sample's metrics, in order. Deterministic: no timing,
+/// no thread count.
+SweepResult sweep_result(const SweepPlan& plan, const std::vector<Metrics>& metrics);
+/// The document; no NaN or infinity (null instead).
+nlohmann::json to_json(const SweepResult& r);
+/// Reads a sweep document; ConfigError "FILE: /per_sample/3/mse: ... (expected ...)" when it is not one.
+SweepResult sweep_result_from_json(const nlohmann::json& j, const std::string& file = "");
+/// nlohmann's ADL hooks (sweep_result_from_json without a file name).
+void to_json(nlohmann::json& j, const SweepResult& r);
+void from_json(const nlohmann::json& j, SweepResult& r);
+
+/// to_json(sweep_result(plan, metrics)).
 nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<Metrics>& metrics);
-/// A short human summary of a sweep document: ranges, divergences, percentile table, worst sample.
+/// A short human summary (what `ehstune sweep` prints): ranges, divergences, percentile table,
+/// worst sample.
+std::string sweep_summary(const SweepResult& r);
+/// sweep_summary of a document (sweep_result_from_json).
 std::string sweep_summary(const nlohmann::json& doc);
 /// results/sweep/<config-stem>.json
 std::string default_sweep_out(const std::string& config_file);
-/// Writes the document atomically (OutputError on failure).
+/// Writes the document atomically, one line per sample (OutputError on failure).
 void write_sweep(const std::string& path, const nlohmann::json& doc);
+void write_sweep(const std::string& path, const SweepResult& r);
 
 }  // namespace ehs

@@ -7,14 +7,15 @@ endif()
 
 set(EHS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-# The library sources the target needs (the whole config loader with its input checks, and the
-# metrics the short run computes), compiled with the same instrumentation; not the ehs library
-# target, which is built without it.
+# The library sources the target needs (the whole config loader with its input checks, the
+# compensator precisions a fuzzy section names, and the metrics the short run computes), compiled
+# with the same instrumentation; not the ehs library target, which is built without it.
 file(GLOB EHS_FUZZ_CONFIG_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/config/*.cpp)
 add_executable(config_fuzz
   config_fuzz.cpp
   ${EHS_FUZZ_CONFIG_SOURCES}
   ${PROJECT_SOURCE_DIR}/src/sim/metrics.cpp
+  ${PROJECT_SOURCE_DIR}/src/fuzzy/precision.cpp
   ${PROJECT_SOURCE_DIR}/src/io/input_file.cpp
 )
 target_include_directories(config_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include)

@@ -52,7 +52,7 @@ TEST(TuneResult, FromJsonNamesWhatIsWrong) {
     ehs::tune_result_from_json(j, "r.json");
     FAIL();
   } catch (const ehs::ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "r.json: /seed: is not an integer (expected the JSON that `ehstune tune` writes)");
+    EXPECT_EQ(std::string(e.what()), "r.json: /seed: is a string, not an integer (expected the JSON that `ehstune tune` writes)");
   }
   EXPECT_THROW(ehs::tune_result_from_json(json::object(), "r.json"), ehs::ConfigError);
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "ehs/config/document_reader.hpp"
 #include "ehs/core/format.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
@@ -311,67 +312,17 @@ namespace {
 
 // --- reading: every member checked, a wrong document is a ConfigError naming the JSON path ---
 
-constexpr const char* kExpectedDoc = " (expected the JSON that `ehstune sweep` writes)";
+using DocReader = DocumentReader;
+constexpr const char* kSweepWriter = "`ehstune sweep`";
 
-class DocReader {
- public:
-  DocReader(const nlohmann::json& j, const std::string& file, std::string path) : j_(j), file_(file), path_(std::move(path)) {}
-  bool has(const char* k) const { return j_.is_object() && j_.contains(k); }
-  DocReader at(const std::string& k) const {
-    if (!j_.is_object()) fail("", "is " + json_type_name(j_) + ", not an object");
-    if (!j_.contains(k)) fail(k, "missing");
-    return {j_.at(k), file_, path_ + "/" + pointer_escape(k)};
-  }
-  DocReader at(std::size_t i) const { return {j_.at(i), file_, path_ + "/" + std::to_string(i)}; }
-  std::size_t size() const {
-    if (!j_.is_array()) fail("", "is " + json_type_name(j_) + ", not an array");
-    return j_.size();
-  }
-  /// A number; null reads as NaN (the writer's non-finite value).
-  double num() const {
-    if (j_.is_null()) return NAN;
-    if (!j_.is_number()) fail("", "is " + json_type_name(j_) + ", not a number");
-    return j_.get<double>();
-  }
-  double num(const char* k) const { return at(k).num(); }
-  std::size_t index(const char* k) const { return at(k).index(); }
-  std::size_t index() const {
-    if (!j_.is_number_unsigned() && !(j_.is_number_integer() && j_.get<std::int64_t>() >= 0))
-      fail("", "is " + json_type_name(j_) + ", not a whole number");
-    return j_.get<std::size_t>();
-  }
-  bool boolean(const char* k) const {
-    const DocReader v = at(k);
-    if (!v.j_.is_boolean()) v.fail("", "is " + json_type_name(v.j_) + ", not true or false");
-    return v.j_.get<bool>();
-  }
-  std::string str(const char* k) const { return at(k).str(); }
-  std::string str() const {
-    if (!j_.is_string()) fail("", "is " + json_type_name(j_) + ", not a string");
-    return j_.get<std::string>();
-  }
-  /// A sample's values: one number per range.
-  SweepValues values(std::size_t dims) const {
-    if (size() != dims) fail("", "has " + std::to_string(j_.size()) + " values, not one per range (" + std::to_string(dims) + ")");
-    SweepValues v;
-    for (std::size_t d = 0; d < dims; ++d) v.push_back(at(d).number_value());
-    return v;
-  }
-  nlohmann::json number_value() const {
-    if (!j_.is_number()) fail("", "is " + json_type_name(j_) + ", not a number");
-    return j_;
-  }
-  const nlohmann::json& raw() const { return j_; }
-  [[noreturn]] void fail(const std::string& k, const std::string& what) const {
-    throw ConfigError(file_ + ": " + (path_.empty() && k.empty() ? std::string("/") : path_) +
-                      (k.empty() ? "" : "/" + pointer_escape(k)) + ": " + what + kExpectedDoc);
-  }
-
- private:
-  const nlohmann::json& j_;
-  const std::string& file_;
-  std::string path_;
-};
+/// A sample's values: one number per range.
+SweepValues read_values(const DocReader& r, std::size_t dims) {
+  if (r.size() != dims)
+    r.fail("", "has " + std::to_string(r.raw().size()) + " values, not one per range (" + std::to_string(dims) + ")");
+  SweepValues v;
+  for (std::size_t d = 0; d < dims; ++d) v.push_back(r.at(d).number_value());
+  return v;
+}
 
 SampleStats read_stats(const DocReader& r) {
   SampleStats s;
@@ -388,26 +339,10 @@ SampleStats read_stats(const DocReader& r) {
   return s;
 }
 
-Metrics read_metrics(const DocReader& r) {
-  Metrics m;
-  m.mse = r.num("mse");
-  m.rmse = r.num("rmse");
-  m.std_x = r.num("std_x");
-  m.max_abs_e = r.num("max_abs_e");
-  m.iae = r.num("iae");
-  m.effort = r.num("effort");
-  m.chattering = r.num("chattering");
-  m.max_abs_u = r.num("max_abs_u");
-  m.samples = r.index("samples");
-  m.diverged = r.boolean("diverged");
-  if (m.diverged) m.diverged_at_s = r.num("diverged_at_s");
-  return m;
-}
-
 }  // namespace
 
 SweepResult sweep_result_from_json(const nlohmann::json& j, const std::string& file) {
-  const DocReader r(j, file, "");
+  const DocReader r(j, file, "", kSweepWriter);
   SweepResult s;
   const DocReader tool = r.at("tool");
   s.tool_name = tool.str("name");
@@ -456,7 +391,7 @@ SweepResult sweep_result_from_json(const nlohmann::json& j, const std::string& f
   const DocReader dl = dv.at("samples");
   for (std::size_t i = 0; i < dl.size(); ++i) {
     const DocReader d = dl.at(i);
-    s.diverged.push_back({d.index("index"), d.at("values").values(dims), d.num("diverged_at_s")});
+    s.diverged.push_back({d.index("index"), read_values(d.at("values"), dims), d.num("diverged_at_s")});
   }
   if (dv.index("count") != s.diverged.size())
     dv.at("count").fail("", "is " + std::to_string(dv.index("count")) + ", not the number of samples listed (" +
@@ -464,7 +399,7 @@ SweepResult sweep_result_from_json(const nlohmann::json& j, const std::string& f
   const DocReader per = r.at("per_sample");
   for (std::size_t i = 0; i < per.size(); ++i) {
     const DocReader p = per.at(i);
-    s.per_sample.push_back({p.index("index"), p.at("values").values(dims), p.num("mse"), p.boolean("diverged")});
+    s.per_sample.push_back({p.index("index"), read_values(p.at("values"), dims), p.num("mse"), p.boolean("diverged")});
   }
   if (s.per_sample.size() != s.samples)
     per.fail("", "has " + std::to_string(s.per_sample.size()) + " samples, not \"samples\" (" + std::to_string(s.samples) + ")");

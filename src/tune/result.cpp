@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ehs/config/document_reader.hpp"
+
 namespace ehs {
 
 using json = nlohmann::json;
@@ -54,83 +56,8 @@ json at_json(const ConstraintAt& a) {
 
 // --- reading: every member checked, a wrong document is a ConfigError naming the JSON path ---
 
-class Reader {
- public:
-  Reader(const json& j, const std::string& file, std::string path) : j_(j), file_(file), path_(std::move(path)) {}
-  bool has(const char* k) const { return j_.is_object() && j_.contains(k); }
-  Reader at(const char* k) const {
-    if (!has(k)) fail(k, "missing");
-    return {j_.at(k), file_, path_ + "/" + k};
-  }
-  Reader at(std::size_t i) const { return {j_.at(i), file_, path_ + "/" + std::to_string(i)}; }
-  std::size_t size() const {
-    if (!j_.is_array()) fail("", "is not an array");
-    return j_.size();
-  }
-  /// A number; null reads as NaN (the writer's non-finite value).
-  double num(const char* k) const {
-    const json& v = at(k).j_;
-    if (v.is_null()) return NAN;
-    if (!v.is_number()) fail(k, "is not a number");
-    return v.get<double>();
-  }
-  double num() const {
-    if (j_.is_null()) return NAN;
-    if (!j_.is_number()) fail("", "is not a number");
-    return j_.get<double>();
-  }
-  std::optional<double> opt_num(const char* k) const { return has(k) ? std::optional<double>(num(k)) : std::nullopt; }
-  template <class Int>
-  Int integer(const char* k) const {
-    const json& v = at(k).j_;
-    if (!v.is_number_integer()) fail(k, "is not an integer");
-    return v.get<Int>();
-  }
-  bool boolean(const char* k) const {
-    const json& v = at(k).j_;
-    if (!v.is_boolean()) fail(k, "is not true or false");
-    return v.get<bool>();
-  }
-  std::string str(const char* k) const {
-    const json& v = at(k).j_;
-    if (!v.is_string()) fail(k, "is not a string");
-    return v.get<std::string>();
-  }
-  std::vector<double> nums(const char* k) const {
-    const Reader a = at(k);
-    std::vector<double> v;
-    for (std::size_t i = 0; i < a.size(); ++i) v.push_back(a.at(i).num());
-    return v;
-  }
-  const json& raw() const { return j_; }
-  const std::string& file() const { return file_; }
-  const std::string& path() const { return path_; }
-  [[noreturn]] void fail(const std::string& k, const std::string& what) const {
-    throw ConfigError(file_ + ": " + path_ + (k.empty() ? "" : "/" + k) + ": " + what +
-                      " (expected the JSON that `ehstune tune` writes)");
-  }
-
- private:
-  const json& j_;
-  const std::string& file_;
-  std::string path_;
-};
-
-Metrics read_metrics(const Reader& r) {
-  Metrics m;
-  m.mse = r.num("mse");
-  m.rmse = r.num("rmse");
-  m.std_x = r.num("std_x");
-  m.max_abs_e = r.num("max_abs_e");
-  m.iae = r.num("iae");
-  m.effort = r.num("effort");
-  m.chattering = r.num("chattering");
-  m.max_abs_u = r.num("max_abs_u");
-  m.samples = r.integer<std::size_t>("samples");
-  m.diverged = r.boolean("diverged");
-  if (m.diverged) m.diverged_at_s = r.num("diverged_at_s");
-  return m;
-}
+using Reader = DocumentReader;
+constexpr const char* kTuneWriter = "`ehstune tune`";
 
 FuzzySpec read_fuzzy(const Reader& r, ControllerType ctrl) {
   return parse_fuzzy(JsonReader(r.raw(), r.file(), r.path()), ctrl);
@@ -267,7 +194,7 @@ void from_json(const json& j, TuneResult& r) { r = tune_result_from_json(j); }
 TuneResult tune_result_from_json(const json& j, const std::string& file) {
   if (!is_tuned_result(j))
     throw ConfigError(file + ": /: is not an ehstune result (expected the JSON that `ehstune tune` writes)");
-  const Reader d(j, file, "");
+  const Reader d(j, file, "", kTuneWriter);
   TuneResult r;
   const Reader tool = d.at("tool");
   r.tool_name = tool.str("name");

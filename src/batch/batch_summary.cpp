@@ -57,16 +57,6 @@ std::optional<double> number_or_null(JsonReader& r, const char* k) {
   return v.get<double>();
 }
 
-std::optional<double> opt_number(const nlohmann::json& res, const char* pointer) {
-  const nlohmann::json v = number_at(res, pointer);
-  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
-}
-
-template <class T>
-nlohmann::json or_null(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
 }  // namespace
 
 std::size_t BatchSummary::count(JobStatus s) const {

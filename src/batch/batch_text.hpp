@@ -17,6 +17,10 @@ inline std::string g(double v, int prec = 6) { return format_g(v, prec); }
 
 inline std::string dq(const std::string& s) { return "\"" + s + "\""; }
 
+template <class T>
+nlohmann::json or_null(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
 
 inline const nlohmann::json* at(const nlohmann::json& j, const char* pointer) {
   if (!j.is_object()) return nullptr;
@@ -28,6 +32,12 @@ inline const nlohmann::json* at(const nlohmann::json& j, const char* pointer) {
 inline nlohmann::json number_at(const nlohmann::json& j, const char* pointer) {
   const nlohmann::json* v = at(j, pointer);
   return v && v->is_number() ? *v : nlohmann::json(nullptr);
+}
+
+/// The number at `pointer` in a result document, or none (batch summary and Pareto document).
+inline std::optional<double> opt_number(const nlohmann::json& res, const char* pointer) {
+  const nlohmann::json v = number_at(res, pointer);
+  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
 }
 
 inline std::string cell(const nlohmann::json& v, int prec = 5) {

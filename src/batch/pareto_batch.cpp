@@ -94,45 +94,37 @@ std::vector<bool> non_dominated(const std::vector<std::pair<double, double>>& pt
 
 namespace {
 
-std::optional<double> opt_number(const nlohmann::json& res, const char* pointer) {
-  const nlohmann::json v = number_at(res, pointer);
-  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
-}
-
-template <class T>
-nlohmann::json or_null(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
+// The Pareto document's readers (pareto_*: a unity build merges this file with
+// batch_summary.cpp, whose readers word their messages for summary.json).
 constexpr const char* kExpectedPareto = ", as `ehstune pareto` writes it";
 
-const nlohmann::json& member(JsonReader& r, const char* k, const std::string& expected) {
+const nlohmann::json& pareto_member(JsonReader& r, const char* k, const std::string& expected) {
   if (!r.has(k)) r.fail_missing(k, expected + kExpectedPareto);
   return r.raw(k);
 }
-std::string req_string(JsonReader& r, const char* k) {
-  const nlohmann::json& v = member(r, k, "a string");
+std::string pareto_req_string(JsonReader& r, const char* k) {
+  const nlohmann::json& v = pareto_member(r, k, "a string");
   if (!v.is_string()) r.fail(k, "is " + json_type_name(v) + " (expected a string" + kExpectedPareto + ")");
   return v.get<std::string>();
 }
 /// A number; null reads as NaN (a NaN is written as null).
-double req_number(JsonReader& r, const char* k) {
-  const nlohmann::json& v = member(r, k, "a number");
+double pareto_req_number(JsonReader& r, const char* k) {
+  const nlohmann::json& v = pareto_member(r, k, "a number");
   if (v.is_null()) return NAN;
   if (!v.is_number()) r.fail(k, "is " + json_type_name(v) + " (expected a number" + kExpectedPareto + ")");
   return v.get<double>();
 }
-std::optional<double> number_or_null(JsonReader& r, const char* k) {
-  const nlohmann::json& v = member(r, k, "a number or null");
+std::optional<double> pareto_number_or_null(JsonReader& r, const char* k) {
+  const nlohmann::json& v = pareto_member(r, k, "a number or null");
   if (v.is_null()) return std::nullopt;
-  return req_number(r, k);
+  return pareto_req_number(r, k);
 }
-bool req_bool(JsonReader& r, const char* k) {
-  member(r, k, "true or false");
+bool pareto_req_bool(JsonReader& r, const char* k) {
+  pareto_member(r, k, "true or false");
   return r.boolean(k, false);
 }
-long long req_integer(JsonReader& r, const char* k, long long lo, long long hi) {
-  const nlohmann::json& v = member(r, k, "an integer");
+long long pareto_req_integer(JsonReader& r, const char* k, long long lo, long long hi) {
+  const nlohmann::json& v = pareto_member(r, k, "an integer");
   if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
     r.fail(k, "is " + (v.is_number() ? v.dump() : json_type_name(v)) + " (expected an integer from " + std::to_string(lo) +
                   " to " + std::to_string(hi) + kExpectedPareto + ")");
@@ -204,36 +196,36 @@ nlohmann::json to_json(const ParetoDocument& d) {
 ParetoDocument pareto_document_from_json(const nlohmann::json& j, const std::string& file) {
   JsonReader r(j, file, "");
   ParetoDocument d;
-  d.config = req_string(r, "config");
-  d.method = req_string(r, "method");
-  member(r, "seed", "an unsigned integer");
+  d.config = pareto_req_string(r, "config");
+  d.method = pareto_req_string(r, "method");
+  pareto_member(r, "seed", "an unsigned integer");
   d.seed = r.unsigned_integer("seed", 0);
-  d.starts = static_cast<int>(req_integer(r, "starts", 1, 1000000));
-  d.max_evals = static_cast<int>(req_integer(r, "max_evals", 0, 2147483647));
-  d.w_max = req_number(r, "w_max");
-  d.w_max_source = req_string(r, "w_max_source");
-  member(r, "start", "an object");
+  d.starts = static_cast<int>(pareto_req_integer(r, "starts", 1, 1000000));
+  d.max_evals = static_cast<int>(pareto_req_integer(r, "max_evals", 0, 2147483647));
+  d.w_max = pareto_req_number(r, "w_max");
+  d.w_max_source = pareto_req_string(r, "w_max_source");
+  pareto_member(r, "start", "an object");
   JsonReader st = r.object("start");
-  d.start_mse = req_number(st, "mse");
-  d.start_chattering = req_number(st, "chattering");
+  d.start_mse = pareto_req_number(st, "mse");
+  d.start_chattering = pareto_req_number(st, "chattering");
   st.finish();
-  d.complete = req_bool(r, "complete");
-  const nlohmann::json& pts = member(r, "points", "an array");
+  d.complete = pareto_req_bool(r, "complete");
+  const nlohmann::json& pts = pareto_member(r, "points", "an array");
   if (!pts.is_array()) r.fail("points", "is " + json_type_name(pts) + " (expected an array" + kExpectedPareto + ")");
   for (std::size_t i = 0; i < pts.size(); ++i) {
     JsonReader q(pts[i], file, "/points/" + std::to_string(i));
     ParetoPoint pt;
-    pt.job = req_string(q, "job");
-    pt.w = req_number(q, "w");
-    pt.mse = number_or_null(q, "mse");
-    pt.chattering = number_or_null(q, "chattering");
-    pt.effort = number_or_null(q, "effort");
-    pt.objective = number_or_null(q, "objective");
-    pt.complete = req_bool(q, "complete");
-    const nlohmann::json& f = member(q, "file", "a string or null");
+    pt.job = pareto_req_string(q, "job");
+    pt.w = pareto_req_number(q, "w");
+    pt.mse = pareto_number_or_null(q, "mse");
+    pt.chattering = pareto_number_or_null(q, "chattering");
+    pt.effort = pareto_number_or_null(q, "effort");
+    pt.objective = pareto_number_or_null(q, "objective");
+    pt.complete = pareto_req_bool(q, "complete");
+    const nlohmann::json& f = pareto_member(q, "file", "a string or null");
     if (!f.is_null() && !f.is_string()) q.fail("file", "is " + json_type_name(f) + " (expected a string or null" + kExpectedPareto + ")");
     if (f.is_string()) pt.file = f.get<std::string>();
-    pt.on_front = req_bool(q, "on_front");
+    pt.on_front = pareto_req_bool(q, "on_front");
     q.finish();
     d.points.push_back(std::move(pt));
   }

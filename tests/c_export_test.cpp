@@ -19,14 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using ehs_test::run_cli;
+using ehs_test::in_ci;
 using ehs_test::run_program;
-
-bool in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
-}
-
-const char* kCFlags[] = {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffp-contract=off", "-O2"};
 
 /// A replay program: "comp" reads "e de" lines and prints d; "step" reads a trace CSV and prints,
 /// per sample, e de d u u_sat and the reference at t_k, all as hex floats (exact).
@@ -133,7 +127,7 @@ TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
   const ehs_test::Cli ex = run_cli({"export", result, "--format", "c", "--out", "gen"}, work);
   ASSERT_EQ(ex.exit_code, 0) << ex.err;
   ehs_test::spit(work / "gen" / "harness.c", kHarness);
-  std::vector<std::string> args(std::begin(kCFlags), std::end(kCFlags));
+  std::vector<std::string> args = ehs_test::kCFlags;
   for (const char* a : {"-Igen", "gen/ehs_controller.c", "gen/harness.c", "-lm", "-o", "replay"}) args.push_back(a);
   const ehs_test::Cli build = run_program(cc, args, work);
   ASSERT_EQ(build.exit_code, 0) << build.err << build.out;

@@ -234,4 +234,15 @@ inline std::string bytes_without_timing(const fs::path& p) {
   return out;
 }
 
+/// True when the CI variable is set (and not "false" or "0"): a missing client is then a
+/// failure, not a skip.
+inline bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
+}
+
+/// The strict C flags every generated C file is compiled with in the tests.
+inline const std::vector<std::string> kCFlags = {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic",
+                                                 "-ffp-contract=off", "-O2"};
+
 }  // namespace ehs_test

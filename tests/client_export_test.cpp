@@ -19,6 +19,7 @@
 namespace {
 
 using ehs::FuzzySpec;
+using ehs_test::in_ci;
 using ehs::RuleBase;
 using ehs::TNorm;
 namespace fs = std::filesystem;
@@ -117,11 +118,6 @@ std::vector<double> read_values(const fs::path& file) {
   std::string word;
   while (in >> word) v.push_back(std::strtod(word.c_str(), nullptr));
   return v;
-}
-
-bool in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
 }
 
 /// The tool, or a skip outside CI (under CI a missing tool is a failure).

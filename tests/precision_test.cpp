@@ -26,14 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 using ehs::Precision;
 using ehs_test::run_cli;
+using ehs_test::in_ci;
 using ehs_test::run_program;
-
-bool in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
-}
-
-const char* kCFlags[] = {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffp-contract=off", "-O2"};
 
 /// Reads "e de" lines (hex floats) and prints d as a hex double, converting exactly as the
 /// simulator does. @P@: float, q31 or q15.
@@ -162,7 +156,7 @@ TEST_P(PrecisionExport, CompilesStrictlyMatchesBitForBitAndHoldsItsBound) {
   for (char& ch : P) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   harness = replace_all(replace_all(harness, "@p@", p), "@P@", P);
   ehs_test::spit(work / "gen" / "harness.c", harness);
-  std::vector<std::string> args(std::begin(kCFlags), std::end(kCFlags));
+  std::vector<std::string> args = ehs_test::kCFlags;
   for (std::string a : {std::string("-Igen"), "gen/" + stem + ".c", std::string("gen/harness.c"), std::string("-lm"),
                         std::string("-o"), std::string("replay")})
     args.push_back(a);

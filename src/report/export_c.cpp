@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "c_activation.hpp"
 #include "ehs/core/format.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/report/export.hpp"
@@ -108,41 +109,7 @@ CExport export_c(const Config& c, const std::string& name) {
       << table("double", "ehs_ce", f.centers_e) << table("double", "ehs_cde", f.centers_de)
       << (paired ? "/* D_r, one per rule */\n" : "/* D[i][j], row-major, row i over the sets of e */\n")
       << table("double", "ehs_out", out) << "\n";
-  src << R"(typedef struct {
-  int lo, count;
-  double mu_lo, mu_hi;
-} ehs_activation;
-
-/* The (at most two) active sets of one input: lo and lo + 1 with memberships mu_lo, mu_hi. */
-static ehs_activation ehs_activate(const double *c, int n, double x) {
-  ehs_activation a;
-  int lo = 0, hi = n - 1;
-  double width;
-  a.lo = 0;
-  a.count = 1;
-  a.mu_lo = 1.0;
-  a.mu_hi = 0.0;
-  if (n == 1 || !(x > c[0])) return a; /* left shoulder (or NaN) */
-  if (x >= c[n - 1]) {
-    a.lo = n - 1;
-    return a; /* right shoulder */
-  }
-  while (hi - lo > 1) { /* c[lo] <= x < c[hi] */
-    const int mid = lo + (hi - lo) / 2;
-    if (x < c[mid])
-      hi = mid;
-    else
-      lo = mid;
-  }
-  width = c[hi] - c[hi - 1];
-  a.lo = hi - 1;
-  a.mu_hi = (x - c[hi - 1]) / width;
-  a.mu_lo = (c[hi] - x) / width;
-  a.count = (a.mu_hi > 0.0) ? 2 : 1;
-  return a;
-}
-
-double ehs_compensator(double e, double de) {
+  src << c_text::activation("double", "1.0", "0.0") << R"(double ehs_compensator(double e, double de) {
   const ehs_activation ae = ehs_activate(ehs_ce, EHS_NE, e);
   const ehs_activation ad = ehs_activate(ehs_cde, EHS_NDE, de);
   double num = 0.0, den = 0.0;

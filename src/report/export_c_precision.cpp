@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "ehs/config/enum_names.hpp"
+#include "c_activation.hpp"
 #include "ehs/core/format.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/report/export.hpp"
@@ -113,41 +114,6 @@ std::string bound_defines(const PrecisionBound& b, const char* unit) {
   return h.str();
 }
 
-const char* kActivateFloat = R"(typedef struct {
-  int lo, count;
-  float mu_lo, mu_hi;
-} ehs_activation;
-
-/* The (at most two) active sets of one input: lo and lo + 1 with memberships mu_lo, mu_hi. */
-static ehs_activation ehs_activate(const float *c, int n, float x) {
-  ehs_activation a;
-  int lo = 0, hi = n - 1;
-  float width;
-  a.lo = 0;
-  a.count = 1;
-  a.mu_lo = 1.0f;
-  a.mu_hi = 0.0f;
-  if (n == 1 || !(x > c[0])) return a; /* left shoulder (or NaN) */
-  if (x >= c[n - 1]) {
-    a.lo = n - 1;
-    return a; /* right shoulder */
-  }
-  while (hi - lo > 1) { /* c[lo] <= x < c[hi] */
-    const int mid = lo + (hi - lo) / 2;
-    if (x < c[mid])
-      hi = mid;
-    else
-      lo = mid;
-  }
-  width = c[hi] - c[hi - 1];
-  a.lo = hi - 1;
-  a.mu_hi = (x - c[hi - 1]) / width;
-  a.mu_lo = (c[hi] - x) / width;
-  a.count = (a.mu_hi > 0.0f) ? 2 : 1;
-  return a;
-}
-
-)";
 
 /// The activation of the Q formats; @W@ is the wide type.
 const char* kActivateQ = R"(typedef struct {
@@ -282,7 +248,7 @@ CExport export_c_precision(const Config& c, const std::string& name, Precision p
         << table_f("ehs_ce", t.centers_e()) << table_f("ehs_cde", t.centers_de())
         << (paired ? "/* D_r, one per rule */\n" : "/* D[i][j], row-major, row i over the sets of e */\n")
         << table_f("ehs_out", t.outputs()) << "\n"
-        << kActivateFloat << "float " << n.fn << "(float e, float de) {\n"
+        << c_text::activation("float", "1.0f", "0.0f") << "float " << n.fn << "(float e, float de) {\n"
         << "  const ehs_activation ae = ehs_activate(ehs_ce, EHS_NE, e);\n"
         << "  const ehs_activation ad = ehs_activate(ehs_cde, EHS_NDE, de);\n"
         << "  float num = 0.0f, den = 0.0f;\n  int i, j;\n"

@@ -4,6 +4,7 @@
 // cannot take), tables (shared, per lane, none, stale) and lanes that diverge at different times.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -172,26 +173,40 @@ void run_batch(const std::vector<Case>& p, const std::vector<std::size_t>& idx, 
                 isa + ", " + std::to_string(n) + " lanes, lane " + std::to_string(l) + ": " + p[idx[l]].name);
 }
 
-TEST(Lanes, EveryInstructionSetIsBitIdenticalToSimulationsAlone) {
+// One test per instruction set (they run in parallel under ctest -j): the ones this build and
+// CPU offer are ehs::lane_isas(); an x86-64 build has all four kernels, and one the CPU lacks is
+// skipped, by name.
+class EveryIsa : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryIsa, IsBitIdenticalToSimulationsAlone) {
+  const std::string isa = GetParam();
+  const auto isas = ehs::lane_isas();
+  ASSERT_FALSE(isas.empty());
+  if (std::find(isas.begin(), isas.end(), isa) == isas.end()) GTEST_SKIP() << isa << ": not offered by this build or CPU";
   const IsaGuard guard;
   const std::vector<Case> p = pool();
   ASSERT_EQ(p.size(), 30u);  // every fault config is lane-compatible with the presets
   std::size_t diverged = 0;
   for (const Case& k : p) diverged += k.alone.diverged;
   EXPECT_GE(diverged, 8u);  // the pool diverges at t = 0, after 1-2 samples, after 7 s and after 35 s
-  const auto isas = ehs::lane_isas();
-  ASSERT_FALSE(isas.empty());
-  for (const std::string& isa : isas) {
-    ASSERT_TRUE(ehs::set_lane_isa(isa));
-    EXPECT_EQ(ehs::lane_isa(), isa);
-    // Every batch size; the windows cover the pool, with a different mix for each size.
-    for (std::size_t n = 1; n <= ehs::kMaxLanes; ++n)
-      for (std::size_t start = (n * 3) % p.size(), done = 0; done < p.size(); done += n) {
-        std::vector<std::size_t> idx;
-        for (std::size_t l = 0; l < n; ++l) idx.push_back((start + done + l) % p.size());
-        run_batch(p, idx, isa);
-      }
-  }
+  ASSERT_TRUE(ehs::set_lane_isa(isa));
+  EXPECT_EQ(ehs::lane_isa(), isa);
+  // Every batch size; the windows cover the pool, with a different mix for each size.
+  for (std::size_t n = 1; n <= ehs::kMaxLanes; ++n)
+    for (std::size_t start = (n * 3) % p.size(), done = 0; done < p.size(); done += n) {
+      std::vector<std::size_t> idx;
+      for (std::size_t l = 0; l < n; ++l) idx.push_back((start + done + l) % p.size());
+      run_batch(p, idx, isa);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Lanes, EveryIsa, ::testing::Values("generic", "sse2", "avx2", "avx512"),
+                         [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+
+TEST(Lanes, EveryOfferedInstructionSetHasItsTest) {
+  // The list above names every kernel a build can have: a new one must be added there.
+  for (const std::string& isa : ehs::lane_isas())
+    EXPECT_TRUE(isa == "generic" || isa == "sse2" || isa == "avx2" || isa == "avx512") << isa;
 }
 
 // All lanes read one table (the shared-read path), with different controllers and compensators.

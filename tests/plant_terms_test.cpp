@@ -1,11 +1,16 @@
 // The optional plant terms (valve dynamics, Coulomb friction): off by default and then the
 // study's plant exactly; on, the same in the scalar simulator and the lane batches, continuous in
 // their parameters, and written back by to_json.
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "ehs/config/config.hpp"
+#include "ehs/identify/identify.hpp"
 #include "ehs/sim/lanes.hpp"
 #include "ehs/sim/simulator.hpp"
 
@@ -120,3 +125,64 @@ TEST(PlantTerms, SpoolIsTheExactFirstOrderResponse) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A value of row `f` other than its default `d`, inside the accepted range.
+double other_value(const ehs::PlantField& f, double d) {
+  if (d > 0) return 1.25 * d;
+  if (d < 0) return 1.25 * d;
+  return std::string(f.name) == "valve_time_constant_s" ? 0.004 : 150.0;
+}
+
+}  // namespace
+
+TEST(PlantFields, OneListServesTheParserToJsonPlantAsAndIdentify) {
+  // Every scalar plant parameter is one row of BasicPlantParams::zip_fields: set each to a value
+  // other than its default in the config, and the parser reads it into its member, to_json writes
+  // it at its key, plant_as carries it to a Jet, and identify's table lists exactly the
+  // identifiable rows, in the list's order.
+  using ehs::PlantField;
+  nlohmann::json j = ehs::to_json(ehs::load_config(std::string(EHS_SOURCE_DIR) + "/configs/paper/sm_sat_heuristic.json"));
+  std::vector<double> want;
+  std::vector<std::string> identifiable;
+  std::set<std::string> names;
+  const ehs::PlantParams d;
+  ehs::PlantParams::zip_fields(
+      [&](const PlantField& f, const double& v) {
+        EXPECT_TRUE(names.insert(f.name).second) << f.name << " is listed twice";
+        want.push_back(other_value(f, v));
+        if (f.group == PlantField::Group::dead_zone) j["plant"]["dead_zone"][f.key()] = want.back();
+        else j["plant"][f.key()] = want.back();
+        if (f.identifiable) identifiable.push_back(f.name);
+      },
+      d);
+  ASSERT_EQ(want.size(), 20u);
+  const ehs::Config c = ehs::parse_config(j, "fields.json");
+  const nlohmann::json back = ehs::to_json(c)["plant"];
+  const auto q = ehs::plant_as<ceres::Jet<double, 2>>(c.spec.plant);
+  std::size_t i = 0;
+  ehs::PlantParams::zip_fields(
+      [&](const PlantField& f, const double& v, const auto& jet) {
+        EXPECT_EQ(v, want[i]) << f.name << ": parsed";
+        const nlohmann::json& w = f.group == PlantField::Group::dead_zone ? back["dead_zone"][f.key()] : back[f.key()];
+        EXPECT_EQ(w.get<double>(), want[i]) << f.name << ": to_json";
+        EXPECT_EQ(ehs::value_of(jet), want[i]) << f.name << ": plant_as";
+        ++i;
+      },
+      c.spec.plant, q);
+  EXPECT_FALSE(ehs::standard_plant(c.spec.plant));
+  std::vector<std::string> table;
+  for (const auto& t : ehs::identifiable_parameters()) table.push_back(t.name);
+  EXPECT_EQ(table, identifiable);
+  EXPECT_EQ(table.size(), 16u);
+  // A row out of its range is refused by name (Bt is non-negative).
+  nlohmann::json bad = j;
+  bad["plant"]["Bt"] = -1.0;
+  try {
+    ehs::parse_config(bad, "bad.json");
+    ADD_FAILURE() << "negative Bt accepted";
+  } catch (const ehs::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/plant/Bt"), std::string::npos) << e.what();
+  }
+}

@@ -91,7 +91,7 @@ BatchSummary batch_summary(const Batch& b, const BatchReport& r) {
   for (std::size_t i = 0; i < b.jobs.size(); ++i) {
     const BatchJob& job = b.jobs[i];
     const JobOutcome& out = i < r.jobs.size() ? r.jobs[i] : JobOutcome{};
-    const nlohmann::json& res = out.result;
+    const std::optional<TuneResult>& res = out.result;
     BatchSummaryEntry e;
     e.job = job.name;
     e.config = job.config_file;
@@ -99,17 +99,19 @@ BatchSummary batch_summary(const Batch& b, const BatchReport& r) {
     e.seed = job.seed;
     e.starts = job.starts;
     e.status = out.status;
-    const nlohmann::json* complete = at(res, "/complete");
-    e.complete = complete && complete->is_boolean() && complete->get<bool>();
-    e.objective = opt_number(res, "/tuned/objective");
-    e.mse = opt_number(res, "/tuned/metrics/mse");
-    e.chattering = opt_number(res, "/tuned/metrics/chattering");
-    e.validation_objective = opt_number(res, "/validation/tuned/objective");
-    e.validation_mse = opt_number(res, "/validation/tuned/metrics/mse");
-    const nlohmann::json evals = number_at(res, "/evaluations");
-    if (evals.is_number()) e.evaluations = evals.get<long>();
-    e.wall_time_s = opt_number(res, "/wall_time_s");
-    if (res.is_object()) e.file = relative_to(out.file, b.out_dir);
+    if (res) {
+      e.complete = res->complete;
+      e.objective = finite_or_none(res->tuned.objective);
+      e.mse = finite_or_none(res->tuned.metrics.mse);
+      e.chattering = finite_or_none(res->tuned.metrics.chattering);
+      if (res->validation) {
+        e.validation_objective = finite_or_none(res->validation->tuned.objective);
+        e.validation_mse = finite_or_none(res->validation->tuned.metrics.mse);
+      }
+      e.evaluations = res->evaluations;
+      e.wall_time_s = finite_or_none(res->wall_time_s);
+      e.file = relative_to(out.file, b.out_dir);
+    }
     if (out.status == JobStatus::failed) e.error = out.error;
     s.jobs.push_back(std::move(e));
   }
@@ -216,7 +218,7 @@ std::string summary_markdown(const Batch& b, const BatchReport& r) {
                      cell(e.validation_mse), cell(e.objective),
                      e.evaluations ? std::to_string(*e.evaluations) : cell(nlohmann::json()), cell(e.wall_time_s, 3),
                      e.file ? *e.file : cell(nlohmann::json())});
-    if (i < r.jobs.size() && r.jobs[i].result.is_object()) rows.push_back({b.jobs[i].name, r.jobs[i].result});
+    if (i < r.jobs.size() && r.jobs[i].result) rows.push_back({b.jobs[i].name, *r.jobs[i].result});
   }
   s += markdown_table({"job", "config", "method", "seed", "starts", "status", "MSE train (m²)", "MSE validation (m²)",
                        "objective", "evaluations", "wall time (s)", "file"},

@@ -1,7 +1,8 @@
 #pragma once
 // Private to src/batch: the text the batch's parts share (numbers and quotes in messages, the
-// unknown-method message, and the cells its summaries read from tuned-result documents).
+// unknown-method message, and the cells of its summaries).
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -22,23 +23,9 @@ nlohmann::json or_null(const std::optional<T>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-inline const nlohmann::json* at(const nlohmann::json& j, const char* pointer) {
-  if (!j.is_object()) return nullptr;
-  const nlohmann::json::json_pointer p(pointer);
-  if (!j.contains(p)) return nullptr;
-  return &j.at(p);
-}
-
-inline nlohmann::json number_at(const nlohmann::json& j, const char* pointer) {
-  const nlohmann::json* v = at(j, pointer);
-  return v && v->is_number() ? *v : nlohmann::json(nullptr);
-}
-
-/// The number at `pointer` in a result document, or none (batch summary and Pareto document).
-inline std::optional<double> opt_number(const nlohmann::json& res, const char* pointer) {
-  const nlohmann::json v = number_at(res, pointer);
-  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
-}
+/// A number of a tuned result as the batch summary and the Pareto document hold it: none when
+/// not finite (the result document writes such a number as null).
+inline std::optional<double> finite_or_none(double v) { return std::isfinite(v) ? std::optional<double>(v) : std::nullopt; }
 
 inline std::string cell(const nlohmann::json& v, int prec = 5) {
   if (v.is_number_float()) return g(v.get<double>(), prec);

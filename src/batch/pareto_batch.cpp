@@ -139,18 +139,19 @@ ParetoDocument pareto_document(const ParetoPlan& p, const BatchReport& r) {
   std::vector<std::pair<double, double>> pts;
   d.complete = true;
   for (std::size_t i = 0; i < b.jobs.size(); ++i) {
-    const nlohmann::json& res = i < r.jobs.size() ? r.jobs[i].result : nlohmann::json();
+    const std::optional<TuneResult>& res = i < r.jobs.size() ? r.jobs[i].result : std::nullopt;
     ParetoPoint pt;
     pt.job = b.jobs[i].name;
     pt.w = p.weights[i];
-    pt.mse = opt_number(res, "/tuned/metrics/mse");
-    pt.chattering = opt_number(res, "/tuned/metrics/chattering");
-    pt.effort = opt_number(res, "/tuned/metrics/effort");
-    pt.objective = opt_number(res, "/tuned/objective");
-    const nlohmann::json* c = at(res, "/complete");
-    pt.complete = c && c->is_boolean() && c->get<bool>();
+    if (res) {
+      pt.mse = finite_or_none(res->tuned.metrics.mse);
+      pt.chattering = finite_or_none(res->tuned.metrics.chattering);
+      pt.effort = finite_or_none(res->tuned.metrics.effort);
+      pt.objective = finite_or_none(res->tuned.objective);
+      pt.complete = res->complete;
+      pt.file = relative_to(r.jobs[i].file, b.out_dir);
+    }
     d.complete &= pt.complete;
-    if (res.is_object()) pt.file = relative_to(r.jobs[i].file, b.out_dir);
     pts.push_back({pt.mse.value_or(NAN), pt.chattering.value_or(NAN)});
     d.points.push_back(std::move(pt));
   }

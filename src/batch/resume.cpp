@@ -44,16 +44,17 @@ std::vector<std::size_t> scan_outputs(const Batch& b, bool force, BatchReport& r
     std::error_code ec;
     if (!force && fs::exists(out.file, ec)) {
       std::string reason;
-      nlohmann::json doc;
+      std::optional<TuneResult> result;
       try {
-        doc = load_result(out.file);
+        const nlohmann::json doc = load_result(out.file);
         reason = stale_reason(job, doc);
+        if (reason.empty()) result = tune_result_from_json(doc, out.file);
       } catch (const std::exception&) {
         reason = "not a tuned result";
       }
       if (reason.empty()) {
         out.status = JobStatus::skipped;
-        out.result = std::move(doc);
+        out.result = std::move(result);
         if (log) log("skip " + job.name + ": up to date (" + out.file + ")");
         continue;
       }

@@ -54,7 +54,7 @@ Schedule plan_schedule(std::size_t pending_jobs, int cores) {
   return s;
 }
 
-nlohmann::json tune_job(const BatchJob& job, int threads, const std::function<bool(int, double)>& progress) {
+TuneResult tune_job(const BatchJob& job, int threads, const std::function<bool(int, double)>& progress) {
   TuneOptions to;
   to.method = job.method;
   to.seed = job.seed;
@@ -65,16 +65,14 @@ nlohmann::json tune_job(const BatchJob& job, int threads, const std::function<bo
   return tune(job.config, to);
 }
 
-std::string record_result(const BatchJob& job, nlohmann::json doc, JobOutcome& out) {
-  write_file_atomic(out.file, doc.dump(2) + "\n");
-  const bool complete = doc["complete"].get<bool>();
-  out.status = complete ? JobStatus::done : JobStatus::interrupted;
-  const double ms = doc["start"]["metrics"]["mse"].get<double>(), mt = doc["tuned"]["metrics"]["mse"].get<double>();
-  std::string line = std::string(complete ? "done " : "INTERRUPTED ") + job.name + ": MSE " + g(ms) + " -> " + g(mt) +
-                     ", " + std::to_string(doc["evaluations"].get<long>()) + " evaluations, " +
-                     g(doc["wall_time_s"].get<double>(), 3) + " s -> " + out.file +
-                     (complete ? "" : " (\"complete\": false)");
-  out.result = std::move(doc);
+std::string record_result(const BatchJob& job, TuneResult r, JobOutcome& out) {
+  write_file_atomic(out.file, to_json(r).dump(2) + "\n");
+  out.status = r.complete ? JobStatus::done : JobStatus::interrupted;
+  std::string line = std::string(r.complete ? "done " : "INTERRUPTED ") + job.name + ": MSE " +
+                     g(r.start.metrics.mse) + " -> " + g(r.tuned.metrics.mse) + ", " + std::to_string(r.evaluations) +
+                     " evaluations, " + g(r.wall_time_s, 3) + " s -> " + out.file +
+                     (r.complete ? "" : " (\"complete\": false)");
+  out.result = std::move(r);
   return line;
 }
 
@@ -131,15 +129,15 @@ BatchReport run_batch(const Batch& b, const BatchOptions& o) {
     const BatchJob& job = b.jobs[i];
     JobOutcome& out = rep.jobs[i];
     try {
-      nlohmann::json doc =
+      TuneResult r =
           tune_job(job, sched.threads_per_job, [&, i](int evals, double best) { return notify({i, evals, best}); });
-      log(record_result(job, std::move(doc), out));
+      log(record_result(job, std::move(r), out));
     } catch (const std::exception& e) {
       log(record_failure(job, e.what(), std::current_exception(), out));
     } catch (...) {
       log(record_failure(job, "unknown error", std::current_exception(), out));
     }
-    BatchProgress fin{i, out.result.is_object() ? out.result.value("evaluations", 0) : 0, NAN, true};
+    BatchProgress fin{i, out.result ? static_cast<int>(out.result->evaluations) : 0, NAN, true};
     if (o.progress) {
       std::lock_guard<std::mutex> lk(cb_mu);
       try {

@@ -100,12 +100,12 @@ BatchReport merge_batch(const Batch& b) {
         const std::string reason = stale_reason(job, doc);
         if (reason.empty()) {
           out.status = JobStatus::done;  // as the single-process batch that ran it reports it
-          out.result = std::move(doc);
+          out.result = tune_result_from_json(doc, out.file);
           continue;
         }
         if (reason == "incomplete") {
           out.status = JobStatus::interrupted;
-          out.result = std::move(doc);
+          out.result = tune_result_from_json(doc, out.file);
           continue;
         }
         out.error = "stale output (" + reason + ")";

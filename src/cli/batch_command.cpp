@@ -105,7 +105,7 @@ int batch_exit_code(const ehs::Batch& b, const ehs::BatchReport& r) {
   int rc = 0;
   for (std::size_t i = 0; i < r.jobs.size(); ++i) {
     const auto& res = r.jobs[i].result;
-    if (ehs::is_tuned_result(res) && res["tuned"].value("all_diverged", false)) {
+    if (res && res->tuned.all_diverged.value_or(false)) {
       std::fprintf(stderr, "ehstune: error: %s: every scenario of the tuned point diverged\n", r.jobs[i].file.c_str());
       rc = 1;
     }

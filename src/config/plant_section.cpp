@@ -3,7 +3,7 @@
 
 #include "ehs/config/enum_names.hpp"
 #include "ehs/core/format.hpp"
-#include "ehs/plant/plant_fields.hpp"
+#include "ehs/plant/plant.hpp"
 #include "sections.hpp"
 
 namespace ehs {
@@ -24,19 +24,19 @@ static SupplyFluctuation parse_supply(JsonReader r) {
 }
 
 PlantParams parse_plant(JsonReader r) {
+  using G = PlantField::Group;
   PlantParams p;
-  const auto pos = JsonReader::positive();
-  auto read_fields = [&](bool optional_terms) {
-    for (const PlantField& f : kPlantFields)
-      if (f.optional_term == optional_terms) p.*f.member = r.number(f.name, p.*f.member, f.range);
+  auto read_fields = [&](JsonReader& from, G group) {
+    PlantParams::zip_fields(
+        [&](const PlantField& f, double& v) {
+          if (f.group == group) v = from.number(f.key(), v, f.range);
+        },
+        p);
   };
-  read_fields(false);
+  read_fields(r, G::study);
   {
     JsonReader dz = r.object("dead_zone");
-    p.dead_zone.delta_l = dz.number("delta_l", p.dead_zone.delta_l);
-    p.dead_zone.delta_r = dz.number("delta_r", p.dead_zone.delta_r);
-    p.dead_zone.m_l = dz.number("m_l", p.dead_zone.m_l, pos);
-    p.dead_zone.m_r = dz.number("m_r", p.dead_zone.m_r, pos);
+    read_fields(dz, G::dead_zone);
     if (p.dead_zone.delta_l > p.dead_zone.delta_r) {
       std::ostringstream os;
       os << "is " << p.dead_zone.delta_l << ", above delta_r = " << p.dead_zone.delta_r << " (expected delta_l <= delta_r)";
@@ -45,7 +45,7 @@ PlantParams parse_plant(JsonReader r) {
     dz.finish();
   }
   p.supply = parse_supply(r.object("supply_fluctuation"));
-  read_fields(true);  // the optional terms of real rigs (plant.hpp), off by default
+  read_fields(r, G::optional_term);  // the optional terms of real rigs (plant.hpp), off by default
   r.finish();
   // Each parameter is positive and finite, but together they can still overflow or underflow
   // (Mt = 1e-320 makes a1 infinite, kv = 1e-320 makes b zero): reject what the model cannot use.
@@ -61,12 +61,17 @@ PlantParams parse_plant(JsonReader r) {
 }
 
 nlohmann::json plant_json(const PlantParams& p) {
-  nlohmann::json plant;
+  using G = PlantField::Group;
+  nlohmann::json plant, dead_zone;
   // The optional terms only when used, so the study's configs (and their hashes) stay as they were.
-  for (const PlantField& f : kPlantFields)
-    if (!f.optional_term || writes_optional_terms(p)) plant[f.name] = p.*f.member;
-  plant["dead_zone"] = {{"delta_l", p.dead_zone.delta_l}, {"delta_r", p.dead_zone.delta_r},
-                        {"m_l", p.dead_zone.m_l}, {"m_r", p.dead_zone.m_r}};
+  const bool optional_terms = !standard_plant(p);
+  PlantParams::zip_fields(
+      [&](const PlantField& f, const double& v) {
+        if (f.group == G::dead_zone) dead_zone[f.key()] = v;
+        else if (f.group == G::study || optional_terms) plant[f.key()] = v;
+      },
+      p);
+  plant["dead_zone"] = dead_zone;
   plant["supply_fluctuation"] = {{"profile", name_of(p.supply.profile)}, {"amplitude", p.supply.amplitude},
                                  {"frequency_hz", p.supply.frequency_hz}, {"phase", p.supply.phase},
                                  {"hold_s", p.supply.hold_s}, {"seed", p.supply.seed}};

@@ -30,52 +30,33 @@
 
 namespace ehs {
 
-// --- the parameter table ---
+// --- the parameter table: the identifiable rows of BasicPlantParams::zip_fields ---
 
 const std::vector<IdentifiableParameter>& identifiable_parameters() {
-  static const std::vector<IdentifiableParameter> t = {
-      {"Mt", "kg", 1e-3, 1e7, 1.0, 0.0},
-      {"Vt", "m^3", 1e-9, 10.0, 1e-5, 0.0},
-      {"Ap", "m^2", 1e-8, 10.0, 1e-4, 0.0},
-      {"Ks", "N/m", 0.0, 1e10, 100.0, 0.0},
-      {"Bt", "N s/m", 0.0, 1e9, 100.0, 0.0},
-      {"beta", "Pa", 1e6, 1e11, 1e8, 0.0},
-      {"Ctp", "m^3/(s Pa)", 0.0, 1e-6, 1e-12, 0.0},
-      {"Cd", "", 1e-3, 1.0, 0.6, 0.0},
-      {"w", "m", 1e-6, 10.0, 1e-2, 0.0},
-      {"kv", "m/V", 1e-10, 1e-1, 1e-6, 0.0},
-      {"dead_zone.delta_l", "V", -1000.0, 1000.0, 1.0, 0.0},
-      {"dead_zone.delta_r", "V", -1000.0, 1000.0, 1.0, 0.0},
-      {"dead_zone.m_l", "", 1e-3, 1e3, 1.0, 0.0},
-      {"dead_zone.m_r", "", 1e-3, 1e3, 1.0, 0.0},
-      {"valve_time_constant_s", "s", 1e-4, 10.0, 1e-2, 5e-3},
-      {"coulomb_friction_N", "N", 0.0, 1e8, 10.0, 0.0},
-  };
+  static const std::vector<IdentifiableParameter> t = [] {
+    std::vector<IdentifiableParameter> rows;
+    PlantParams::zip_fields([&](const PlantField& f) {
+      if (f.identifiable) rows.push_back({f.name, f.unit, f.lo, f.hi, f.zero_scale, f.zero_start});
+    });
+    return rows;
+  }();
   return t;
 }
 
 namespace {
 
+/// The member of `p` that is row i of identifiable_parameters().
 template <class S>
 S& param_ref(BasicPlantParams<S>& p, int i) {
-  switch (i) {
-    case 0: return p.Mt;
-    case 1: return p.Vt;
-    case 2: return p.Ap;
-    case 3: return p.Ks;
-    case 4: return p.Bt;
-    case 5: return p.beta;
-    case 6: return p.Ctp;
-    case 7: return p.Cd;
-    case 8: return p.w;
-    case 9: return p.kv;
-    case 10: return p.dead_zone.delta_l;
-    case 11: return p.dead_zone.delta_r;
-    case 12: return p.dead_zone.m_l;
-    case 13: return p.dead_zone.m_r;
-    case 14: return p.valve_time_constant_s;
-    default: return p.coulomb_friction_N;
-  }
+  S* ref = nullptr;
+  int k = 0;
+  BasicPlantParams<S>::zip_fields(
+      [&](const PlantField& f, auto& v) {
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, S>)
+          if (f.identifiable && k++ == i) ref = &v;
+      },
+      p);
+  return *ref;
 }
 
 template <class S>
@@ -88,6 +69,12 @@ int param_index(const std::string& name) {
   for (std::size_t i = 0; i < t.size(); ++i)
     if (name == t[i].name) return static_cast<int>(i);
   return -1;
+}
+
+/// Row of the valve's time constant (its lower bound depends on the step; it switches the valve on).
+int valve_tau_index() {
+  static const int i = param_index("valve_time_constant_s");
+  return i;
 }
 
 constexpr int kX = 0, kV = 1, kPL = 2;
@@ -362,7 +349,7 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
       const auto& t = identifiable_parameters();
       for (int k = 0; k < p; ++k) {
         const auto i = static_cast<std::size_t>(m.active[static_cast<std::size_t>(k)]);
-        const double lo = i == 14 ? std::max(t[i].lo, m.dt) : t[i].lo;  // a valve RK4 at dt resolves
+        const double lo = static_cast<int>(i) == valve_tau_index() ? std::max(t[i].lo, m.dt) : t[i].lo;  // a valve RK4 at dt resolves
         problem.SetParameterLowerBound(theta.data(), k, (lo - m.p0[i]) / m.scale[i]);
         problem.SetParameterUpperBound(theta.data(), k, (t[i].hi - m.p0[i]) / m.scale[i]);
       }
@@ -491,7 +478,7 @@ Model make_model(const Config& base, const IdentifyOptions& o) {
   auto is_free = [&](const char* n) { return std::find(o.free.begin(), o.free.end(), n) != o.free.end(); };
   m.friction = m.base.coulomb_friction_N != 0.0 || is_free("coulomb_friction_N");
   m.valve = m.base.valve_time_constant_s > 0.0 || is_free("valve_time_constant_s");
-  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[14];
+  if (m.valve && !(m.base.valve_time_constant_s > 0.0)) m.base.valve_time_constant_s = m.p0[static_cast<std::size_t>(valve_tau_index())];
   return m;
 }
 

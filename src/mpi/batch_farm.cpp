@@ -22,9 +22,9 @@ namespace {
 std::string run_job(const ehs::BatchJob& job, int threads, const std::atomic<int>& signal, const std::atomic<bool>& run_stopped) {
   using Status = JobResultMessage::Status;
   try {
-    const nlohmann::json doc =
+    const ehs::TuneResult r =
         ehs::tune_job(job, threads, [&](int, double) { return signal.load() == 0 && !run_stopped.load(); });
-    return JobResultMessage{Status::done, doc.dump()}.encode();
+    return JobResultMessage{Status::done, ehs::to_json(r).dump()}.encode();
   } catch (const ehs::ConfigError& e) {
     return JobResultMessage{Status::config_error, e.what()}.encode();
   } catch (const ehs::OutputError& e) {
@@ -115,7 +115,7 @@ BatchFarmOutcome run_batch_farm(const CommandEnv& env, const BatchFarmArgs& a) {
     using Status = JobResultMessage::Status;
     if (m.status == Status::done) {
       try {
-        log(ehs::record_result(job, nlohmann::json::parse(m.text), out) + at);
+        log(ehs::record_result(job, ehs::tune_result_from_json(nlohmann::json::parse(m.text), out.file), out) + at);
       } catch (const std::exception& e) {
         log(ehs::record_failure(job, e.what(), std::current_exception(), out) + at);
       }

@@ -129,10 +129,10 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
     for (const auto& in : inputs) {
       std::string method = "–", evals = "–", wall = "–", complete = "–";
       if (in.tuned) {
-        method = in.doc.value("method", "?");
-        evals = std::to_string(in.doc.value("evaluations", 0L));
-        wall = fmtg(in.doc.value("wall_time_s", NAN), 3);
-        complete = in.doc.value("complete", true) ? "yes" : "no (interrupted)";
+        method = in.result->method;
+        evals = std::to_string(in.result->evaluations);
+        wall = fmtg(in.result->wall_time_s, 3);
+        complete = in.result->complete ? "yes" : "no (interrupted)";
       }
       rows.push_back({in.label, "`" + in.file + "`", in.name, inputs_kind(in), method, evals, wall, complete});
     }
@@ -161,7 +161,7 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
 
   std::vector<ResultRow> rr;
   for (const auto& in : inputs)
-    if (in.tuned) rr.push_back({in.label, in.doc});
+    if (in.tuned) rr.push_back({in.label, *in.result});
   if (!rr.empty()) {
     doc.heading(2, "Tuned results");
     doc.paragraph("One row per tuned result (what each one optimised is stated in its own section below). "
@@ -183,11 +183,11 @@ void write_report(const std::vector<std::string>& files, const std::string& out_
     doc.heading(2, in.label + ": " + in.name);
     std::string intro = "`" + in.file + "`: " + inputs_kind(in) + ".";
     if (in.tuned) {
-      std::string stop = in.doc.value("stop_reason", "?");
+      const TuneResult& r = *in.result;
+      std::string stop = r.stop_reason;
       while (!stop.empty() && (stop.back() == '.' || stop.back() == ' ')) stop.pop_back();
-      intro += " Method " + in.doc.value("method", "?") + ", seed " + std::to_string(in.doc.value("seed", 0ULL)) + ", " +
-               std::to_string(in.doc.value("starts", 1)) + " start(s), " +
-               std::to_string(in.doc.value("evaluations", 0L)) + " evaluations, stop reason: " + stop + ".";
+      intro += " Method " + r.method + ", seed " + std::to_string(r.seed) + ", " + std::to_string(r.starts) +
+               " start(s), " + std::to_string(r.evaluations) + " evaluations, stop reason: " + stop + ".";
       if (!in.start_source.empty()) intro += " Start set: " + in.start_source + ".";
     }
     doc.paragraph(intro);

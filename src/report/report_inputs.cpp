@@ -20,17 +20,28 @@ Config with_fuzzy(const Config& c, const std::optional<FuzzySpec>& f) {
 /// (TuneResult::start_fuzzy).
 std::optional<FuzzySpec> start_set(const Input& in, std::string& how) {
   try {
-    return tune_result_from_json(in.doc, in.file).start_fuzzy(in.file, &how);
+    return in.result->start_fuzzy(in.file, &how);
   } catch (const std::exception&) {
     return std::nullopt;
   }
 }
 
-double stored_mse(const json& doc, const std::string& key) {
-  if (!doc.contains(key) || !doc[key].contains("metrics") || !doc[key]["metrics"].contains("mse") ||
-      !doc[key]["metrics"]["mse"].is_number())
-    return NAN;
-  return doc[key]["metrics"]["mse"].get<double>();
+const PointResult* stored_point(const TuneResult& r, const std::string& key, bool validation) {
+  if (validation && !r.validation) return nullptr;
+  const PointResult& start = validation ? r.validation->start : r.start;
+  const PointResult& tuned = validation ? r.validation->tuned : r.tuned;
+  const PointResult& unc = validation ? r.validation->uncompensated : r.uncompensated;
+  const std::optional<PointResult>& ref = validation ? r.validation->reference : r.reference;
+  if (key == "start") return &start;
+  if (key == "tuned") return &tuned;
+  if (key == "uncompensated") return &unc;
+  if (key == "reference") return ref ? &*ref : nullptr;
+  return nullptr;
+}
+
+double stored_mse(const TuneResult& r, const std::string& key) {
+  const PointResult* p = stored_point(r, key);
+  return p ? p->metrics.mse : NAN;
 }
 
 namespace {
@@ -100,8 +111,9 @@ Input load_input(const std::string& file) {
     in.ident_traces = ident_traces(in.ident, file);
   }
   if (in.tuned) {
-    in.doc = load_result(file);
-    in.cfg = parse_config(in.doc, file);
+    const json doc = load_result(file);
+    in.result = tune_result_from_json(doc, file);
+    in.cfg = parse_config(doc, file);
   } else {
     in.cfg = parse_config(j, file);
   }
@@ -115,7 +127,7 @@ void build_variants(Input& in) {
     in.v.push_back({"config", in.name, "", c, {}, {}});
     return;
   }
-  const std::string method = in.doc.value("method", "?");
+  const std::string method = in.result->method;
   in.v.push_back({"uncompensated", "uncompensated", "uncompensated", with_fuzzy(c, std::nullopt), {}, {}});
   std::string how;
   if (const auto s = start_set(in, how)) {
@@ -126,7 +138,7 @@ void build_variants(Input& in) {
     in.notes.push_back("The start set could not be recovered (no `start.fuzzy`, no matching config file, no "
                        "recorded parameters): it is left out of the plots.");
   }
-  if (c.reference && in.doc.contains("reference"))
+  if (c.reference && in.result->reference)
     in.v.push_back({"heuristic", "heuristic (reference)", "reference", with_fuzzy(c, c.reference), {}, {}});
   in.v.push_back({"tuned", "tuned (" + method + ")", "tuned", c, {}, {}});
 }
@@ -144,7 +156,7 @@ void simulate_all(Input& in) {
   }
   std::vector<std::string> same, differ;
   for (const auto& v : in.v) {
-    const double s = stored_mse(in.doc, v.doc_key);
+    const double s = stored_mse(*in.result, v.doc_key);
     if (!std::isfinite(s)) continue;
     if (v.sim.mse == s) same.push_back(v.key);
     else

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "ehs/core/format.hpp"
 #include "ehs/report/document.hpp"
 #include "ehs/report/report.hpp"
+#include "ehs/tune/result.hpp"
 
 namespace ehs::report {
 
@@ -71,7 +73,7 @@ struct Input {
   bool identified = false;        ///< an `ehstune identify` result document
   json ident;                     ///< its "identification" member
   std::vector<IdentTrace> ident_traces;
-  json doc;
+  std::optional<TuneResult> result;  ///< a tuned result, read once (tuned)
   Config cfg;
   std::vector<Variant> v;
   std::vector<std::string> notes;
@@ -84,8 +86,11 @@ struct Input {
   }
 };
 
-/// The stored MSE of member `key` of a tuned-result document (NaN when absent).
-double stored_mse(const json& doc, const std::string& key);
+/// The stored point `key` ("start", "tuned", "uncompensated", "reference") of a tuned result,
+/// on the training scenarios or, with `validation`, the held-out ones; null when it has none.
+const PointResult* stored_point(const TuneResult& r, const std::string& key, bool validation = false);
+/// Its MSE (NaN when absent).
+double stored_mse(const TuneResult& r, const std::string& key);
 Input load_input(const std::string& file);
 /// The compensators the report compares (a tuned result: uncompensated, start, heuristic, tuned).
 void build_variants(Input& in);

@@ -27,8 +27,8 @@ void sets_table(Document& doc, const Input& in) {
 void optimisation_section(Document& doc, const Input& in) {
   const Config& c = in.cfg;
   const TuningSpec& t = c.tuning;
-  const json& d = in.doc;
-  const std::string method = d.value("method", "?");
+  const TuneResult& d = *in.result;
+  const std::string& method = d.method;
   const bool ceres = method.rfind("ceres", 0) == 0;
   std::vector<std::vector<std::string>> rows;
   // Objective.
@@ -65,7 +65,7 @@ void optimisation_section(Document& doc, const Input& in) {
   if (t.free_centers_e) groups += "centres of e";
   if (t.free_centers_de) groups += std::string(groups.empty() ? "" : ", ") + "centres of e'";
   if (t.free_outputs) groups += std::string(groups.empty() ? "" : ", ") + "rule outputs D";
-  const std::size_t nfree = d.contains("parameters") && d["parameters"].is_array() ? d["parameters"].size() : 0;
+  const std::size_t nfree = d.parameters.size();
   rows.push_back({"free values", std::to_string(nfree) + " (" + (groups.empty() ? "none" : groups) +
                                      "); the other values stay as in the start set. Centres are tuned as positive "
                                      "increments c_k - c_(k-1), so they stay sorted"});
@@ -101,30 +101,23 @@ void optimisation_section(Document& doc, const Input& in) {
                                        "constraint (order_constraints; COBYLA and ISRES honour it)"
                                      : "none beyond the bounds (order_constraints off: a single increment can reach the "
                                        "bound, and the sum may pass it)"});
-  std::string stop;
-  if (d.contains("stop_criteria") && d["stop_criteria"].is_object()) {
-    const json& sc = d["stop_criteria"];
-    stop = "at most " + std::to_string(sc.value("max_evals", 0L)) + " evaluations per start";
-    if (sc.value("xtol_rel", 0.0) > 0) stop += ", xtol_rel " + fmtg(sc.value("xtol_rel", 0.0), 3);
-    if (sc.value("ftol_rel", 0.0) > 0) stop += ", ftol_rel " + fmtg(sc.value("ftol_rel", 0.0), 3);
-    if (sc.value("max_time_s", 0.0) > 0) stop += ", at most " + fmtg(sc.value("max_time_s", 0.0), 3) + " s";
-  }
-  rows.push_back({"method", method + ", seed " + std::to_string(d.value("seed", 0ULL)) + ", " +
-                                std::to_string(d.value("starts", 1)) + " start(s)" + (stop.empty() ? "" : "; " + stop)});
-  if (d.contains("sensitivity") && d["sensitivity"].is_object()) {
-    const json& se = d["sensitivity"];
-    rows.push_back({"kv sensitivity", "MSE " + fmt_mse(se.value("mse_min", NAN)) + " to " +
-                                          fmt_mse(se.value("mse_max", NAN)) + " m² under kv × (1 ± 1e-9), spread " +
-                                          fmt_pct(se.value("relative_spread", NAN)) + " of the nominal " +
-                                          fmt_mse(se.value("mse_nominal", NAN)) + " m²"});
-  }
+  const StopCriteria& sc = d.stop;
+  std::string stop = "at most " + std::to_string(sc.max_evals) + " evaluations per start";
+  if (sc.xtol_rel > 0) stop += ", xtol_rel " + fmtg(sc.xtol_rel, 3);
+  if (sc.ftol_rel > 0) stop += ", ftol_rel " + fmtg(sc.ftol_rel, 3);
+  if (sc.max_time_s > 0) stop += ", at most " + fmtg(sc.max_time_s, 3) + " s";
+  rows.push_back({"method", method + ", seed " + std::to_string(d.seed) + ", " + std::to_string(d.starts) +
+                                " start(s); " + stop});
+  const KvSensitivity& se = d.sensitivity;
+  rows.push_back({"kv sensitivity", "MSE " + fmt_mse(se.mse_min) + " to " + fmt_mse(se.mse_max) +
+                                        " m² under kv × (1 ± 1e-9), spread " + fmt_pct(se.relative_spread) +
+                                        " of the nominal " + fmt_mse(se.mse_nominal) + " m²"});
   doc.paragraph("What was optimised (from the result's `config.tuning`, `parameters` and `stop_criteria`):");
   doc.table({"setting", "value"}, rows);
   if (nfree > 0) {
     std::vector<std::vector<std::string>> pr;
-    for (const auto& p : d["parameters"])
-      pr.push_back({"`" + p.value("name", "?") + "`", fmtg(p.value("lower", NAN), 4), fmtg(p.value("upper", NAN), 4),
-                    fmtg(p.value("start", NAN), 6), fmtg(p.value("tuned", NAN), 6)});
+    for (const ParameterResult& p : d.parameters)
+      pr.push_back({"`" + p.name + "`", fmtg(p.lower, 4), fmtg(p.upper, 4), fmtg(p.start, 6), fmtg(p.tuned, 6)});
     doc.table({"free value", "lower bound", "upper bound", "start", "tuned"}, pr);
   }
 }

@@ -19,23 +19,21 @@ const std::vector<StudyRow>& study_table1() {
 
 namespace report {
 
-double mval(const json& m, const char* k) {
-  return m.contains(k) && m[k].is_number() ? m[k].get<double>() : NAN;
-}
-
 Numbers numbers_of(const Input& in, const Variant& v, const std::vector<Input>& all) {
   Numbers n;
   if (in.tuned) {
-    const json& m = in.doc[v.doc_key]["metrics"];
-    n.mse = mval(m, "mse");
-    n.std_x = mval(m, "std_x");
-    n.chat = mval(m, "chattering");
-    n.effort = mval(m, "effort");
-    const double base = stored_mse(in.doc, "uncompensated");
+    const TuneResult& r = *in.result;
+    if (const PointResult* p = stored_point(r, v.doc_key)) {
+      n.mse = p->metrics.mse;
+      n.std_x = p->metrics.std_x;
+      n.chat = p->metrics.chattering;
+      n.effort = p->metrics.effort;
+    }
+    const double base = stored_mse(r, "uncompensated");
     if (v.key != "uncompensated" && base > 0) n.impr = 1.0 - n.mse / base;
-    if (in.doc.contains("validation") && in.doc["validation"].contains(v.doc_key)) {
+    if (const PointResult* p = stored_point(r, v.doc_key, true)) {
       n.train = n.mse;
-      n.val = mval(in.doc["validation"][v.doc_key]["metrics"], "mse");
+      n.val = p->metrics.mse;
     }
     return n;
   }
@@ -88,7 +86,7 @@ report::Block table1(const std::vector<Input>& inputs) {
       r.row = family_name(fam);
       if (v.key == "tuned") {
         r.kind = 4;
-        r.row += set_suffix(*f) + ", tuned (" + in.doc.value("method", "?") + ")";
+        r.row += set_suffix(*f) + ", tuned (" + in.result->method + ")";
       } else if (!f) {
         r.kind = 0;
         if (nominal && fam == Family::fl) r.study = 0;

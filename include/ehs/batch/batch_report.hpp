@@ -4,11 +4,12 @@
 
 #include <cstddef>
 #include <exception>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ehs/batch/jobs_file.hpp"
+#include "ehs/tune/result.hpp"
 
 namespace ehs {
 
@@ -29,7 +30,7 @@ const char* name_of(JobStatus s);
 struct JobOutcome {
   JobStatus status = JobStatus::pending;
   std::string file;           ///< the output path (<out_dir>/<name>.json)
-  nlohmann::json result;      ///< its tuned-result document (null when there is none)
+  std::optional<TuneResult> result;  ///< its tuned result (none when there is none)
   std::string error;          ///< failed: the one-line message
   std::exception_ptr error_ptr;
 };

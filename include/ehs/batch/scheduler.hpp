@@ -51,10 +51,10 @@ BatchReport run_batch(const Batch& b, const BatchOptions& o);
 
 // --- The pieces of run_batch (for drivers that schedule jobs themselves: MPI) ---
 
-/// Tunes one job with `threads` threads: the document run_batch writes (progress as TuneOptions).
-nlohmann::json tune_job(const BatchJob& job, int threads, const std::function<bool(int, double)>& progress);
-/// Writes `doc` atomically to out.file and sets the outcome (done or interrupted); returns the log line.
-std::string record_result(const BatchJob& job, nlohmann::json doc, JobOutcome& out);
+/// Tunes one job with `threads` threads: the result run_batch writes (progress as TuneOptions).
+TuneResult tune_job(const BatchJob& job, int threads, const std::function<bool(int, double)>& progress);
+/// Writes `r` atomically to out.file and sets the outcome (done or interrupted); returns the log line.
+std::string record_result(const BatchJob& job, TuneResult r, JobOutcome& out);
 /// Marks the outcome failed (`e` may be null); returns the log line.
 std::string record_failure(const BatchJob& job, const std::string& error, std::exception_ptr e, JobOutcome& out);
 /// Creates `dir` if needed and checks that a file can be written there; OutputError otherwise.

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// An accepted interval of a number, open or closed at each end: what the config reader enforces
-/// and what the plant's field table (plant/plant_fields.hpp) states.
+/// and what the plant's field list (BasicPlantParams::zip_fields, plant/plant.hpp) states.
 
 #include <limits>
 

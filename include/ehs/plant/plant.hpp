@@ -23,8 +23,10 @@
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include "ehs/core/lane_vector.hpp"
+#include "ehs/core/number_range.hpp"
 #include "ehs/core/scalar.hpp"
 
 namespace ehs {
@@ -51,7 +53,38 @@ struct SupplyFluctuation {
   std::uint64_t seed = 0;      ///< random: seed
 };
 
+/// What the config, `to_json` and `ehstune identify` know of one scalar plant parameter: a row of
+/// BasicPlantParams::zip_fields.
+struct PlantField {
+  enum class Group {
+    study,          ///< the study's parameters, keys of "plant"
+    dead_zone,      ///< keys of "plant.dead_zone" (read and written with that object)
+    optional_term,  ///< the optional terms of real rigs: off by default, written only when used
+  };
+  const char* name;   ///< path under "plant": "kv", "dead_zone.delta_l"
+  const char* unit;   ///< "" for a dimensionless parameter
+  NumberRange range;  ///< what the config accepts
+  Group group = Group::study;
+  bool identifiable = false;  ///< `ehstune identify --free` may fit it (README "Identification")
+  double lo = 0.0, hi = 0.0;  ///< identify: physical bounds of the estimate
+  double zero_scale = 1.0;    ///< identify: search scale when the start value is 0
+  double zero_start = 0.0;    ///< identify: start used when the config's 0 is outside [lo, hi]
+
+  /// The key in the JSON object the parameter lives in ("delta_l" for "dead_zone.delta_l").
+  constexpr const char* key() const { return group == Group::dead_zone ? name + sizeof("dead_zone.") - 1 : name; }
+  /// This row, fittable by identify within [lo, hi].
+  constexpr PlantField fit(double l, double h, double zscale = 1.0, double zstart = 0.0) const {
+    PlantField f = *this;
+    f.identifiable = true, f.lo = l, f.hi = h, f.zero_scale = zscale, f.zero_start = zstart;
+    return f;
+  }
+};
+
 /// Physical parameters. Defaults: docs/MODEL.md table with the paper presets.
+///
+/// A new scalar parameter is its member here and its row in zip_fields() below: the config
+/// parser, `to_json`, plant_as() (double to ceres::Jet) and `ehstune identify --free` all iterate
+/// that one list (docs/architecture.md, "Adding a plant term").
 template <class S>
 struct BasicPlantParams {
   S Mt{250.0};     ///< total moving mass, kg
@@ -72,6 +105,38 @@ struct BasicPlantParams {
   S valve_time_constant_s{0.0};             ///< tau of the first-order valve, s (0 = ideal valve)
   S coulomb_friction_N{0.0};                ///< Coulomb friction force Fc, N (0 = none)
   double coulomb_friction_width_mps = 1e-2;  ///< smoothing width wf of tanh(x'/wf), m/s
+
+  /// Every scalar parameter once, in the order the parser reads them (an error names the first
+  /// bad one: the study's, the dead zone's, then the optional terms; the supply fluctuation is
+  /// read apart): f(row, member of each of p...).
+  template <class F, class... P>
+  static void zip_fields(F&& f, P&... p) {
+    using G = PlantField::Group;
+    constexpr NumberRange pos = NumberRange::positive(), nonneg = NumberRange::non_negative(), any{};
+    f(PlantField{"Mt", "kg", pos}.fit(1e-3, 1e7), p.Mt...);
+    f(PlantField{"Vt", "m^3", pos}.fit(1e-9, 10.0, 1e-5), p.Vt...);
+    f(PlantField{"Ap", "m^2", pos}.fit(1e-8, 10.0, 1e-4), p.Ap...);
+    f(PlantField{"Ks", "N/m", nonneg}.fit(0.0, 1e10, 100.0), p.Ks...);
+    f(PlantField{"Bt", "N s/m", nonneg}.fit(0.0, 1e9, 100.0), p.Bt...);
+    f(PlantField{"beta", "Pa", pos}.fit(1e6, 1e11, 1e8), p.beta...);
+    f(PlantField{"Ctp", "m^3/(s Pa)", nonneg}.fit(0.0, 1e-6, 1e-12), p.Ctp...);
+    f(PlantField{"Cd", "", pos}.fit(1e-3, 1.0, 0.6), p.Cd...);
+    f(PlantField{"w", "m", pos}.fit(1e-6, 10.0, 1e-2), p.w...);
+    f(PlantField{"rho", "kg/m^3", pos}, p.rho...);
+    f(PlantField{"Ps", "Pa", pos}, p.Ps...);
+    f(PlantField{"kv", "m/V", pos}.fit(1e-10, 1e-1, 1e-6), p.kv...);
+    f(PlantField{"u_max", "V", pos}, p.u_max...);
+    f(PlantField{"dead_zone.delta_l", "V", any, G::dead_zone}.fit(-1000.0, 1000.0), p.dead_zone.delta_l...);
+    f(PlantField{"dead_zone.delta_r", "V", any, G::dead_zone}.fit(-1000.0, 1000.0), p.dead_zone.delta_r...);
+    f(PlantField{"dead_zone.m_l", "", pos, G::dead_zone}.fit(1e-3, 1e3), p.dead_zone.m_l...);
+    f(PlantField{"dead_zone.m_r", "", pos, G::dead_zone}.fit(1e-3, 1e3), p.dead_zone.m_r...);
+    f(PlantField{"valve_time_constant_s", "s", {0.0, 10.0, false, false}, G::optional_term}.fit(1e-4, 10.0, 1e-2, 5e-3),
+      p.valve_time_constant_s...);
+    f(PlantField{"coulomb_friction_N", "N", {0.0, 1e9, false, false}, G::optional_term}.fit(0.0, 1e8, 10.0),
+      p.coulomb_friction_N...);
+    f(PlantField{"coulomb_friction_width_mps", "m/s", {0.0, 1e3, true, false}, G::optional_term},
+      p.coulomb_friction_width_mps...);
+  }
 };
 using PlantParams = BasicPlantParams<double>;
 
@@ -79,14 +144,8 @@ using PlantParams = BasicPlantParams<double>;
 template <class S>
 BasicPlantParams<S> plant_as(const PlantParams& p) {
   BasicPlantParams<S> q;
-  q.Mt = S(p.Mt), q.Vt = S(p.Vt), q.Ap = S(p.Ap), q.Ks = S(p.Ks), q.Bt = S(p.Bt), q.beta = S(p.beta);
-  q.Ctp = S(p.Ctp), q.Cd = S(p.Cd), q.w = S(p.w), q.rho = S(p.rho), q.Ps = S(p.Ps), q.kv = S(p.kv);
-  q.u_max = p.u_max;
-  q.dead_zone = {S(p.dead_zone.delta_l), S(p.dead_zone.delta_r), S(p.dead_zone.m_l), S(p.dead_zone.m_r)};
+  BasicPlantParams<S>::zip_fields([](const PlantField&, auto& dst, const auto& src) { dst = std::remove_cvref_t<decltype(dst)>(src); }, q, p);
   q.supply = p.supply;
-  q.valve_time_constant_s = S(p.valve_time_constant_s);
-  q.coulomb_friction_N = S(p.coulomb_friction_N);
-  q.coulomb_friction_width_mps = p.coulomb_friction_width_mps;
   return q;
 }
 
@@ -114,10 +173,18 @@ struct BasicPlantCoefficients {
 };
 using PlantCoefficients = BasicPlantCoefficients<double>;
 
-/// True when the plant has none of the optional terms (the study's plant).
+/// True when the plant is the study's: every optional term at its default (so to_json leaves
+/// them out and the study's configs and their hashes stay as they were).
 template <class S>
 bool standard_plant(const BasicPlantParams<S>& p) {
-  return !(value_of(p.valve_time_constant_s) > 0.0) && value_of(p.coulomb_friction_N) == 0.0;
+  bool standard = true;
+  const BasicPlantParams<S> d;
+  BasicPlantParams<S>::zip_fields(
+      [&](const PlantField& f, const auto& a, const auto& b) {
+        if (f.group == PlantField::Group::optional_term && value_of(a) != value_of(b)) standard = false;
+      },
+      p, d);
+  return standard;
 }
 
 /// `force_friction` keeps the Coulomb term on at Fc = 0 (identification, where Fc is a free

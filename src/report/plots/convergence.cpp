@@ -12,17 +12,17 @@ Plot convergence_plot(const std::vector<Input>& inputs) {
   std::vector<Series> ss;
   int k = 0;
   for (const auto& in : inputs) {
-    if (!in.tuned || !in.doc.contains("history") || !in.doc["history"].is_array()) continue;
-    const std::string method = in.doc.value("method", "?");
+    if (!in.tuned) continue;
+    const TuneResult& r = *in.result;
+    const std::string& method = r.method;
     Series s{in.label.find(method) == std::string::npos ? in.label + " (" + method + ")" : in.label, kColor[k % 10], {},
              1.8, 1 + (k / 10) % 5, "steps"};
     ++k;
-    for (const auto& h : in.doc["history"])
-      if (h.is_array() && h.size() == 2 && h[0].is_number() && h[1].is_number() && h[1].get<double>() > 0)
-        s.pts.push_back({h[0].get<double>(), h[1].get<double>()});
+    for (const HistoryPoint& h : r.history)
+      if (h.best > 0) s.pts.push_back({static_cast<double>(h.evaluation), h.best});
     if (s.pts.empty()) continue;
-    const double evals = in.doc.value("evaluations", 0.0);
-    if (in.doc.value("starts", 1) == 1 && evals > s.pts.back().x) s.pts.push_back({evals, s.pts.back().y});
+    const double evals = static_cast<double>(r.evaluations);
+    if (r.starts == 1 && evals > s.pts.back().x) s.pts.push_back({evals, s.pts.back().y});
     ss.push_back(s);
   }
   if (ss.empty()) return p;

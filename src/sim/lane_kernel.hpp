@@ -29,9 +29,11 @@ struct alignas(64) LaneFuzzy {
   int rows = 0;                 ///< rows in use (the most centres of any lane and input)
   bool any = false;             ///< some lane has on = 1
   bool all_paired = true;       ///< every lane with on = 1 has paired rules (paired_out holds them)
-  alignas(64) double ce[kLaneMaxCentres][kLaneWidth];
-  alignas(64) double cde[kLaneMaxCentres][kLaneWidth];
-  alignas(64) double paired_out[kLaneMaxCentres][kLaneWidth];  ///< outputs of paired lanes, transposed
+  bool all_product = true;      ///< every lane with on = 1 has the product t-norm
+  // One row more than centres: the scan reads row j + 1 with row j (+inf and 0 past the last).
+  alignas(64) double ce[kLaneMaxCentres + 1][kLaneWidth];
+  alignas(64) double cde[kLaneMaxCentres + 1][kLaneWidth];
+  alignas(64) double paired_out[kLaneMaxCentres + 1][kLaneWidth];  ///< outputs of paired lanes, transposed
   alignas(64) Row paired_out_last;                             ///< their last output
   alignas(64) Row ce_last, cde_last;                 ///< last centre
   alignas(64) std::int64_t ce_n1[kLaneWidth];        ///< N_e - 1

@@ -40,10 +40,11 @@ template <class A, class B>
 
 /// activate<double>() (fuzzy/tsk.hpp) for every lane: for sorted centres std::upper_bound is
 /// the number hi of centres <= x, and c[hi - 1], c[hi] are the last centre <= x and the first
-/// one > x: one pass over the rows counts and picks them with selects. lanes.cpp checks that
-/// every lane's centres are sorted and NaN-free, so this is the same index. Ascending rows (j)
-/// give hi, lo_c and out_lo, descending ones (r) hi_c and out_hi: every pick is the exact centre
-/// (output) value, never a computed one.
+/// one > x: one ascending pass over the rows counts them and, where row j is <= x, picks row j
+/// and row j + 1 with selects (the last such row is hi - 1). lanes.cpp checks that every lane's
+/// centres are sorted and NaN-free, so this is the same index; every pick is the exact centre
+/// (output) value, never a computed one. (One comparison per row and input: the former second,
+/// descending pass for c[hi] cost a comparison more.)
 template <class X>
 struct Scan {
   using XM = mask_t<X>;
@@ -52,17 +53,16 @@ struct Scan {
   X out_lo{0.0}, out_hi{0.0};  ///< paired rules: the outputs of rows hi - 1 and hi
 };
 
-/// One row of the scan for one input.
+/// Row j of the scan for one input (c, o: rows j and j + 1 of the centres and outputs).
 template <bool Outputs, class X>
-[[gnu::always_inline]] inline void scan_row(Scan<X>& s, X x, X cj, X cr, const double* oj, const double* orow, int o) {
+[[gnu::always_inline]] inline void scan_row(Scan<X>& s, X x, X cj, X cn, const double* oj, const double* on, int o) {
   const auto below = cj <= x;
   s.hi = s.hi - below;
   s.lo_c = select(below, cj, s.lo_c);
-  const auto r_below = cr <= x;
-  s.hi_c = select(r_below, s.hi_c, cr);
+  s.hi_c = select(below, cn, s.hi_c);
   if constexpr (Outputs) {
     s.out_lo = select(below, ld<X>(oj, o), s.out_lo);
-    s.out_hi = select(r_below, s.out_hi, ld<X>(orow, o));
+    s.out_hi = select(below, ld<X>(on, o), s.out_hi);
   }
 }
 
@@ -70,13 +70,12 @@ template <bool Outputs, class X>
 template <bool Outputs, class X>
 [[gnu::always_inline]] inline void scan(const LaneFuzzy& f, int o, X e, X de, Scan<X>& se, Scan<X>& sd) {
   const int rows = f.rows;
-  se.hi_c = ld<X>(f.ce_last, o);
-  sd.hi_c = ld<X>(f.cde_last, o);
+  se.hi_c = ld<X>(f.ce[0], o);  // the first centre > x left of c_1 (the values there are not used)
+  sd.hi_c = ld<X>(f.cde[0], o);
   se.out_lo = ld<X>(f.paired_out[0], o);
   for (int j = 0; j < rows; ++j) {
-    const int r = rows - 1 - j;
-    scan_row<Outputs>(se, e, ld<X>(f.ce[j], o), ld<X>(f.ce[r], o), f.paired_out[j], f.paired_out[r], o);
-    scan_row<false>(sd, de, ld<X>(f.cde[j], o), ld<X>(f.cde[r], o), nullptr, nullptr, o);
+    scan_row<Outputs>(se, e, ld<X>(f.ce[j], o), ld<X>(f.ce[j + 1], o), f.paired_out[j], f.paired_out[j + 1], o);
+    scan_row<false>(sd, de, ld<X>(f.cde[j], o), ld<X>(f.cde[j + 1], o), nullptr, nullptr, o);
   }
 }
 
@@ -116,15 +115,21 @@ template <class X>
     scan<false>(f, o, e, de, se, sd);
   const LaneSets<X> ae = lane_sets(se, f.ce[0], f.ce_last, f.ce_n1, o, e);
   const LaneSets<X> ad = lane_sets(sd, f.cde[0], f.cde_last, f.cde_n1, o, de);
-  const XM on = ldi<XM>(f.on, o), paired = ldi<XM>(f.paired, o), product = ldi<XM>(f.product, o);
+  const XM on = ldi<XM>(f.on, o), paired = ldi<XM>(f.paired, o);
+  // A rule base or t-norm that every lane with on shares is passed as a constant mask, which
+  // folds its selects away (the lanes without on are not used).
+  const auto combine = [&](const XM& pr, auto&& D) EHS_LAMBDA {
+    if (f.all_product) return tsk_combine(ae.a, ad.a, pr, XM(-1), D);
+    return tsk_combine(ae.a, ad.a, pr, ldi<XM>(f.product, o), D);
+  };
   if (f.all_paired) {  // D depends on i only: out[lo_e + i], from the scan
     // out_lo is out[hi - 1] inside and out[0] left of c_1; at the right shoulder out[N - 1].
     const X D0 = select(ae.right, ld<X>(f.paired_out_last, o), se.out_lo);
     const X D1 = se.out_hi;  // used only where two sets are active: out[hi]
-    return tsk_combine(ae.a, ad.a, paired, product, [&](int i, int, const XM&) EHS_LAMBDA { return i == 0 ? D0 : D1; });
+    return combine(XM(-1), [&](int i, int, const XM&) EHS_LAMBDA { return i == 0 ? D0 : D1; });
   }
   const XM nde = ldi<XM>(f.nde, o);
-  return tsk_combine(ae.a, ad.a, paired, product, [&](int i, int j, const XM& fire) EHS_LAMBDA {
+  return combine(paired, [&](int i, int j, const XM& fire) EHS_LAMBDA {
     const XM ie = ae.a.lo + XM(i);
     const XM idx = select(fire & on, select(paired, ie, XM(ie * nde + ad.a.lo + XM(j))), XM(0));
     X r;
@@ -149,6 +154,33 @@ inline void finish_lane(const BasicMetricSums<G> (&sums)[kGroups], int l, const 
   BasicMetricSums<G>::zip_fields([&](const G& src) EHS_LAMBDA { out.field[i++] = src[k]; }, sums[l / Isa::kWidth]);
   out.diverged = false;
   out.diverged_at_s = 0.0;
+}
+
+/// Which controller every lane of a batch runs, when they agree: the controller sample then
+/// takes `sm` as a constant, so only that controller's bracket is computed. This matters for
+/// more than the work saved: with both brackets formed, feedback linearization's square root
+/// and division wait for the compensator too (the sliding-mode bracket contains d), while with
+/// FL alone they run in parallel with the TSK. Per lane it is the same select, so the same value.
+enum class Uniform { mixed, fl, sm };
+template <Uniform U>
+using UniformTag = std::integral_constant<Uniform, U>;
+
+inline Uniform uniform_controller(const LaneBatch& b) {
+  bool all_sm = true, all_fl = true;
+  for (int l = 0; l < b.n; ++l) {
+    all_sm = all_sm && b.coef[l].control.sm;
+    all_fl = all_fl && !b.coef[l].control.sm;
+  }
+  return all_fl ? Uniform::fl : all_sm ? Uniform::sm : Uniform::mixed;
+}
+
+/// c with its controller mask `sm` made the constant of U (a copy the compiler folds away).
+template <class S, Uniform U>
+[[gnu::always_inline]] inline LoopCoefficients<S> with_uniform(const LoopCoefficients<S>& c, UniformTag<U>) {
+  LoopCoefficients<S> r = c;
+  if constexpr (U == Uniform::fl) r.control.sm = mask_t<S>(0);
+  if constexpr (U == Uniform::sm) r.control.sm = mask_t<S>(-1);
+  return r;
 }
 
 /// The batch's coefficients as Lanes.
@@ -196,6 +228,8 @@ void run(const LaneBatch& b, LaneSums* out) {
   }
   double shared_ps0 = ps0[0];
 
+  const Uniform uniform = uniform_controller(b);
+
   int remaining = n;
   std::size_t step = 0;
   for (std::size_t k = 0; k <= K; ++k) {
@@ -231,7 +265,10 @@ void run(const LaneBatch& b, LaneSums* out) {
       const G e = Xg[0] - xdg[0], de = Xg[1] - xdg[1];
       G dg = piece<G>(d, g);
       if (b.fuzzy.any) dg = select(ldi<GM>(b.fuzzy.on, g * Isa::kWidth), lane_fuzzy(b.fuzzy, g * Isa::kWidth, e, de), dg);
-      const ControlOutput<G> o = controller_sample(cg[g], Xg, xdg, dg);
+      const auto sample = [&](auto u) EHS_LAMBDA { return controller_sample(with_uniform(cg[g], u), Xg, xdg, dg); };
+      const ControlOutput<G> o = uniform == Uniform::fl   ? sample(UniformTag<Uniform::fl>{})
+                                 : uniform == Uniform::sm ? sample(UniformTag<Uniform::sm>{})
+                                                          : sample(UniformTag<Uniform::mixed>{});
       const GM act = piece<GM>(active, g);
       const GM kg = act & lnot(o.diverged);
       put(diverged, g, GM(act & o.diverged));

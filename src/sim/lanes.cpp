@@ -57,7 +57,7 @@ bool vector_tsk_ok(const TskCompensator<double>& f) {
 void load_fuzzy(LaneFuzzy& F, int l, const TskCompensator<double>* f) {
   static const double kNoOutput = 0.0;
   constexpr double inf = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < detail::kLaneMaxCentres; ++j) {
+  for (int j = 0; j <= detail::kLaneMaxCentres; ++j) {
     F.ce[j][l] = F.cde[j][l] = inf;
     F.paired_out[j][l] = 0.0;
   }
@@ -89,6 +89,7 @@ void load_fuzzy(LaneFuzzy& F, int l, const TskCompensator<double>* f) {
   }
   F.any = true;
   F.all_paired = F.all_paired && paired;
+  F.all_product = F.all_product && f->tnorm() == TNorm::product;
 }
 
 /// Runs the first n lanes of the caller's arrays as one batch (their plant terms agree).

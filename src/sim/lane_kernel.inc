@@ -161,6 +161,7 @@ inline void finish_lane(const BasicMetricSums<G> (&sums)[kGroups], int l, const 
 /// more than the work saved: with both brackets formed, feedback linearization's square root
 /// and division wait for the compensator too (the sliding-mode bracket contains d), while with
 /// FL alone they run in parallel with the TSK. Per lane it is the same select, so the same value.
+/// (AVX2, 8 FL + fuzzy lanes: 1.20 -> 1.06 ms per simulation, floor 0.62; docs/performance.md.)
 enum class Uniform { mixed, fl, sm };
 template <Uniform U>
 using UniformTag = std::integral_constant<Uniform, U>;

@@ -16,6 +16,15 @@ option(EHS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EHS_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(EHS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(EHS_WITH_MPI "Build ehstune with MPI (batch and sweep over mpirun/srun ranks; Debian libopenmpi-dev)" OFF)
+# A unity build unless told otherwise: CMake merges up to 8 sources of a target into one
+# translation unit, so the heavy headers (Ceres, nlohmann/json, Eigen) are parsed once per 8
+# files; a clean build on 2 cores takes about a third less time (the sanitizer build went from
+# ~17 to 10.7 min). The results are the same bit for bit (strict floating point above). The
+# lane kernels and the test files are never merged (their own properties). For file-by-file
+# incremental builds while editing: -DCMAKE_UNITY_BUILD=OFF.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON CACHE BOOL "Unity build (merge the sources of each target)")
+endif()
 
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 if(EHS_SANITIZE)

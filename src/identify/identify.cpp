@@ -336,6 +336,7 @@ class CachedCost : public ceres::CostFunction {
 struct SolveOutcome {
   double cost = 0;
   int iterations = 0;
+  bool converged = false;  ///< Ceres stopped on a tolerance (not on the iteration cap)
 };
 
 /// Levenberg-Marquardt over theta (free unless `theta_fixed`) and every segment's state.
@@ -381,7 +382,7 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
   if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "[%zu segments, %s] %s\n", segs.size(), theta_fixed ? "states" : "joint", sum.BriefReport().c_str());
-  return {sum.final_cost, static_cast<int>(sum.iterations.size())};
+  return {sum.final_cost, static_cast<int>(sum.iterations.size()), sum.termination_type == ceres::CONVERGENCE};
 }
 
 /// Every segment's state with the parameters held: independent small problems, each with its
@@ -402,6 +403,78 @@ int solve_states(const Model& m, const std::vector<double>& theta, std::vector<S
     segs[k].init = one[0].init;
   }
   return iters;
+}
+
+/// Half the weighted sum of squares of one segment (the Ceres cost of its residual block).
+double segment_cost(const Model& m, const BasicPlantParams<double>& p, const Segment& s) {
+  const Record& r = *s.rec;
+  double sum = 0;
+  m.run(s, p, s.init.data(), [&](std::size_t i, const PlantState<double>& X, const PlantCoefficients& c) {
+    const double ex = (X[0] - r.x[i]) / m.sigma[kX];
+    sum += ex * ex;
+    if (!r.v.empty()) sum += (X[1] - r.v[i]) * (X[1] - r.v[i]) / (m.sigma[kV] * m.sigma[kV]);
+    if (!r.PL.empty()) {
+      const double e = (plant_load_pressure(c, X) - r.PL[i]) / m.sigma[kPL];
+      sum += e * e;
+    }
+  });
+  return std::isfinite(sum) ? 0.5 * sum : std::numeric_limits<double>::infinity();
+}
+
+/// Re-derives every segment's state from the data at the current parameters (solve_states from
+/// initial_state) and keeps, segment by segment, whichever state fits better. Returns the number
+/// of iterations and, in `gain`, the cost decrease.
+int reseed_states(const Model& m, const std::vector<double>& theta, std::vector<Segment>& segs, int max_iter,
+                  int threads, double& gain) {
+  std::vector<Segment> fresh = segs;
+  for (Segment& s : fresh) s.init = initial_state(*s.rec, s.i0, m.base.u_max);
+  const int iters = solve_states(m, theta, fresh, max_iter, threads);
+  const BasicPlantParams<double> p = m.params(theta.data());
+  std::vector<double> d(segs.size(), 0.0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const double now = segment_cost(m, p, segs[k]), then = segment_cost(m, p, fresh[k]);
+    if (then < now) d[k] = now - then, segs[k].init = fresh[k].init;
+  }
+  gain = 0;
+  for (double v : d) gain += v;  // in segment order: the same sum for any thread count
+  return iters;
+}
+
+/// The joint solve in rounds of at most kReseedIterations Levenberg-Marquardt iterations, each
+/// followed by reseed_states(); it ends when a round converges and the reseed no longer lowers
+/// the cost (by more than ftol relative), or after max_iter iterations in all.
+///
+/// Why: far from the optimum the joint solve moves the segment states along their
+/// linearisation while their optimum moves nonlinearly with the parameters (the lightly damped
+/// hydraulic mode, the orifice, the friction and the dead zone); the states end up in poor local
+/// fits that turn the Levenberg-Marquardt steps into a crawl (trust-region ratios ~1e-3, steps
+/// halving). Measured on the far-start rig (10 s, 5 parameters 30 % off, 0.3 s segments): the
+/// plain joint solve is still 25 SE from the truth after 3000 iterations (the "wrong basin" of
+/// issue 16 is where the 500-iteration cap stopped it; the cost along the straight line from
+/// there to the truth, states re-fitted at each point, falls monotonically), while states
+/// re-derived from the data at the current parameters fit 24 of 27 segments better and, with
+/// them, the joint solve reaches the truth in a few hundred iterations. The states re-fitted
+/// with the parameters held are a variable-projection step for the states: they do not depend on
+/// where the joint solve left them.
+constexpr int kReseedIterations = 40;
+SolveOutcome solve_reseeded(const Model& m, std::vector<double>& theta, std::vector<Segment>& segs, int max_iter,
+                            int threads, double ftol = 1e-10) {
+  SolveOutcome total;
+  int joint = 0;  // the Levenberg-Marquardt iterations of the joint rounds, against max_iter
+  while (true) {
+    const SolveOutcome round = solve(m, theta, segs, std::min(kReseedIterations, max_iter - joint), false, threads, ftol);
+    joint += round.iterations;
+    total.iterations += round.iterations;
+    total.cost = round.cost;
+    total.converged = round.converged;
+    if (theta.empty() || joint >= max_iter) break;
+    double gain = 0;
+    total.iterations += reseed_states(m, theta, segs, max_iter, threads, gain);
+    total.cost -= gain;
+    if (round.converged && !(gain > ftol * round.cost)) break;
+  }
+  return total;
 }
 
 /// Raw (unweighted) residuals per channel and the model positions of every sample.
@@ -593,13 +666,13 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     // The subset is a warm start for the joint solve on every segment: to a relative cost change
     // of 1e-6 (measured: the last 1e-3 of the subset's cost took 60 % of its iterations).
     if (s == 0) {
-      outcome[su] = solve(m, start_theta[su], start_segs[su], o.max_iterations, false, threads, kSubsetTolerance);
+      outcome[su] = solve_reseeded(m, start_theta[su], start_segs[su], o.max_iterations, threads, kSubsetTolerance);
     } else {
       outcome[su] = solve(m, start_theta[su], start_segs[su], std::min(o.max_iterations, kScreenIterations), false, threads);
       double best_cost = outcome[0].cost;
       for (int q = 1; q < s; ++q) best_cost = std::min(best_cost, outcome[static_cast<std::size_t>(q)].cost);
       if (outcome[su].cost < 2.0 * best_cost) {
-        const SolveOutcome more = solve(m, start_theta[su], start_segs[su], o.max_iterations, false, threads, kSubsetTolerance);
+        const SolveOutcome more = solve_reseeded(m, start_theta[su], start_segs[su], o.max_iterations, threads, kSubsetTolerance);
         outcome[su].cost = more.cost;
         outcome[su].iterations += more.iterations;
       }
@@ -617,7 +690,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
   std::vector<Segment> segs = segs0;
   if (stride > 1 || subset.size() != segs0.size()) {
     res.iterations += solve_states(m, theta, segs, o.max_iterations, threads);
-    res.iterations += solve(m, theta, segs, o.max_iterations, false, threads).iterations;
+    res.iterations += solve_reseeded(m, theta, segs, o.max_iterations, threads).iterations;
   } else {
     segs = start_segs[static_cast<std::size_t>(best)];
   }
@@ -632,7 +705,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
       m.sigma[c] = std::sqrt(ss[c] / static_cast<double>(cnt[c]));
       reweighted = reweighted || c > 0;
     }
-  if (reweighted) res.iterations += solve(m, theta, segs, o.max_iterations, false, threads).iterations;
+  if (reweighted) res.iterations += solve_reseeded(m, theta, segs, o.max_iterations, threads).iterations;
 
   // Identifiability: fix what the data cannot determine, refit the rest, until all are.
   std::vector<ParameterEstimate> est(static_cast<std::size_t>(p_all));
@@ -701,7 +774,7 @@ IdentifyResult identify(const Config& base, const std::vector<Record>& data, con
     theta.erase(theta.begin() + drop);
     live.erase(live.begin() + drop);
     cov.resize(0, 0);
-    if (!theta.empty()) res.iterations += solve(m, theta, segs, o.max_iterations, false, threads).iterations;
+    if (!theta.empty()) res.iterations += solve_reseeded(m, theta, segs, o.max_iterations, threads).iterations;
   }
 
   // Estimates, standard errors, correlation.

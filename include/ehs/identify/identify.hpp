@@ -14,7 +14,10 @@
 ///
 /// with c = x (and v, PL where the data have them); sigma_c is re-estimated from the residuals
 /// of a first fit, so each channel weighs by its own noise. Parameters are searched as
-/// p = p0 + scale*theta inside physical bounds (kParameterTable), from several starts.
+/// p = p0 + scale*theta inside physical bounds (kParameterTable), from several starts. Each joint
+/// solve runs in rounds of a few dozen iterations with every segment's state fitted again from the
+/// data between rounds, the better state kept (solve_reseeded in identify.cpp says why: it is
+/// what brings far starts to the truth).
 ///
 /// Standard errors come from the Gauss-Newton information at the optimum with the segment
 /// states marginalised (Schur complement): cov(theta) = s^2 (J'J)^-1_theta, s^2 = RSS/(N - dof).

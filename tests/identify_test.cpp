@@ -264,35 +264,39 @@ TEST(Identify, ConfoundedParametersAreReportedNotGivenConfidentValues) {
 }
 
 TEST(Identify, RecoversTheTruthFromFarStarts) {
-  // Every free parameter 30 % off its true value, mixed signs, one start, 0.3 s segments: the fit
-  // reaches the true basin (issue 16). Before the joint solve re-derived the segment states from
-  // the data between rounds, both records ended near beta 4.1e8, tau 3.8 ms (25-30 SE off, the
-  // residual 1.04 sigma): the solve crawled there with segment states it had dragged into poor
-  // local fits, and stopped on its 500-iteration cap.
+  // Every free parameter 30 % off its true value, signs alternating (and the other way round on
+  // the second record), one start, 0.3 s segments: the fit reaches the true basin (issue 16).
+  // Before the joint solve refitted the segment states from the data between rounds, both ended
+  // 19-41 SE off in beta and tau (beta 4.1e8 and 5.1e8 Pa, tau 3.8 and 3.5 ms; residual 1.03-1.16
+  // sigma): the solve crawled with segment states it had dragged into poor local fits and
+  // stopped on its iteration cap.
   const Config truth = config_of(rig_json(10.0));
-  nlohmann::json far = rig_json(10.0);
-  far["plant"]["kv"] = 3e-6 * 1.3;
-  far["plant"]["beta"] = 7e8 * 0.7;
-  far["plant"]["valve_time_constant_s"] = 0.005 * 1.3;
-  far["plant"]["coulomb_friction_N"] = 200.0 * 0.7;
-  far["plant"]["dead_zone"]["delta_r"] = 1.5 * 1.3;
-  const Config start = config_of(far);
-  for (std::uint64_t seed : {1u, 2u}) {
-    const Record r = record_of(truth, 1e-5, seed);
+  struct Case {
+    std::uint64_t seed;
+    double sign;  ///< +1: kv, tau and the dead zone 30 % high, beta and Fc 30 % low; -1: the reverse
+  };
+  for (const Case& c : {Case{1, 1.0}, Case{2, -1.0}}) {
+    nlohmann::json far = rig_json(10.0);
+    far["plant"]["kv"] = 3e-6 * (1 + 0.3 * c.sign);
+    far["plant"]["beta"] = 7e8 * (1 - 0.3 * c.sign);
+    far["plant"]["valve_time_constant_s"] = 0.005 * (1 + 0.3 * c.sign);
+    far["plant"]["coulomb_friction_N"] = 200.0 * (1 - 0.3 * c.sign);
+    far["plant"]["dead_zone"]["delta_r"] = 1.5 * (1 + 0.3 * c.sign);
+    const Record r = record_of(truth, 1e-5, c.seed);
     IdentifyOptions o;
     o.free = kFree;
     o.segment_s = 0.3;
     o.starts = 1;
     o.threads = 2;
-    const IdentifyResult res = identify(start, {r}, {}, o);
+    const IdentifyResult res = identify(config_of(far), {r}, {}, o);
     ASSERT_EQ(res.parameters.size(), kFree.size());
     for (const auto& p : res.parameters) {
       EXPECT_TRUE(p.identifiable) << p.name << ": " << p.note;
       EXPECT_LE(std::fabs(p.estimate - true_value(p.name)), 3.0 * p.std_error)
-          << p.name << " (seed " << seed << "): " << p.estimate << " +- " << p.std_error << ", start " << p.start;
+          << p.name << " (seed " << c.seed << "): " << p.estimate << " +- " << p.std_error << ", start " << p.start;
     }
     ASSERT_FALSE(res.fit.empty());
-    EXPECT_NEAR(res.fit[0].rms, 1e-5, 0.03e-5) << "the residual is the noise (seed " << seed << ")";
+    EXPECT_NEAR(res.fit[0].rms, 1e-5, 0.03e-5) << "the residual is the noise (seed " << c.seed << ")";
   }
 }
 

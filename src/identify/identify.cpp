@@ -381,7 +381,7 @@ SolveOutcome solve(const Model& m, std::vector<double>& theta, std::vector<Segme
   if (const char* d = std::getenv("EHS_IDENTIFY_DEBUG"); d && d[0] == '2') so.minimizer_progress_to_stdout = true, so.logging_type = ceres::PER_MINIMIZER_ITERATION;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
-  if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "[%zu segments, %s] %s\n", segs.size(), theta_fixed ? "states" : "joint", sum.BriefReport().c_str());
+  if (std::getenv("EHS_IDENTIFY_DEBUG")) std::fprintf(stderr, "[%zu segments, %s] %s (%s)\n", segs.size(), theta_fixed ? "states" : "joint", sum.BriefReport().c_str(), sum.message.c_str());
   return {sum.final_cost, static_cast<int>(sum.iterations.size()), sum.termination_type == ceres::CONVERGENCE};
 }
 

@@ -14,9 +14,10 @@ jobs="${EHS_SANITIZE_JOBS:-2}"
 # existing build dir keeps the generator it was configured with.
 gen=()
 if [ ! -f build-asan/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then gen=(-G Ninja); fi
-# A unity build of the libraries (CMake merges up to 8 sources of a target into one translation
-# unit, so the heavy headers, Ceres and nlohmann/json, are parsed once per 8 files); the test
-# files are compiled one by one (tests/CMakeLists.txt).
+# A unity build of the libraries (the default since CMakeLists.txt made it one; CMake merges up
+# to 8 sources of a target into one translation unit, so the heavy headers, Ceres and
+# nlohmann/json, are parsed once per 8 files); the test files are compiled one by one
+# (tests/CMakeLists.txt).
 cmake -S . -B build-asan "${gen[@]}" -DEHS_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEHS_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build build-asan -j"$jobs"
@@ -28,8 +29,9 @@ cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # OctaveFis runs an external program (Octave) for ~2 CPU minutes; the sanitizers add nothing there.
-# The two statistical identification tests repeat fits the other Identify tests already run
-# under the sanitizers (190 s and 43 s here, instead of 8 s and 2 s); the fitted-plant round trip
-# (22 s under ASan) runs identify and tune as processes whose code the other tests cover.
+# The three statistical identification tests repeat fits the other Identify tests already run
+# under the sanitizers (190 s, 43 s and about 125 s here, instead of 8 s, 2 s and 12 s); the
+# fitted-plant round trip (22 s under ASan) runs identify and tune as processes whose code the
+# other tests cover.
 ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E '^(OctaveFis[.]|Identify[.]StandardErrorsShrinkWithMoreData|Identify[.]EstimatesAreWithinThreeStandardErrorsOfTheTruth|IdentifyCli[.]TraceInFittedConfigOutThenTuneAndCheckOnTheTruePlant)' "$@"
+  -E '^(OctaveFis[.]|Identify[.](StandardErrorsShrinkWithMoreData|EstimatesAreWithinThreeStandardErrorsOfTheTruth|RecoversTheTruthFromFarStarts)|IdentifyCli[.]TraceInFittedConfigOutThenTuneAndCheckOnTheTruePlant)' "$@"

@@ -277,29 +277,41 @@ EHS_INLINE T input_gain(const BasicPlantCoefficients<S>& c, const P& ps, const G
 template <class T>
 using PlantState = std::array<T, 3>;
 
-/// The plant's load pressure with its Coulomb term, PL = (Mt*x'' + Bt*x' + Ks*x + Ff)/Ap, Pa.
+/// The plant's load pressure with the forces of its optional terms,
+/// PL = (Mt*x'' + Bt*x' + Ks*x + Ff)/Ap, and what plant_rhs() needs of them again.
+template <class T>
+struct PlantLoad {
+  T PL;
+  T th;  ///< tanh(x'/wf) (friction only)
+};
+template <class T, class S>
+EHS_INLINE PlantLoad<T> plant_load(const BasicPlantCoefficients<S>& c, const PlantState<T>& X) {
+  using std::tanh;
+  PlantLoad<T> L{load_pressure(c, X[0], X[1], X[2]), T(0.0)};
+  // An optional term adds its force to PL here and its part of x''' in plant_rhs(): the two
+  // halves of its formula (the file's header).
+  if (c.friction) {
+    L.th = tanh(X[1] * c.inv_wf);
+    L.PL = L.PL + c.Fc * L.th * c.inv_Ap;
+  }
+  return L;
+}
 template <class T, class S>
 EHS_INLINE T plant_load_pressure(const BasicPlantCoefficients<S>& c, const PlantState<T>& X) {
-  using std::tanh;
-  if (!c.friction) return load_pressure(c, X[0], X[1], X[2]);
-  return load_pressure(c, X[0], X[1], X[2]) + c.Fc * tanh(X[1] * c.inv_wf) * c.inv_Ap;
+  return plant_load(c, X).PL;
 }
 
 /// dX/dt of the true plant for an effective valve command v of sign s (constant over the stage).
+/// (The terms are applied in sequence, x3 = x3 - ..., the same operations in the same order as
+/// the one expression they replace, so every result is unchanged bit for bit.)
 template <class T, class S, class P, class G>
 EHS_INLINE PlantState<T> plant_rhs(const BasicPlantCoefficients<S>& c, const PlantState<T>& X, const T& v, const G& s,
                                    const P& ps) {
-  if (!c.friction) {
-    const T PL = load_pressure(c, X[0], X[1], X[2]);
-    const T b = input_gain(c, ps, s, PL);
-    return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v};
-  }
-  using std::tanh;
-  const T th = tanh(X[1] * c.inv_wf);
-  const T Ff = c.Fc * th;
-  const T PL = load_pressure(c, X[0], X[1], X[2]) + Ff * c.inv_Ap;  // = plant_load_pressure()
-  const T b = input_gain(c, ps, s, PL);
-  return {X[1], X[2], -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v - c.f0 * Ff - c.f1 * (1.0 - th * th) * X[2]};
+  const PlantLoad<T> L = plant_load(c, X);
+  const T b = input_gain(c, ps, s, L.PL);
+  T x3 = -c.a0 * X[0] - c.a1 * X[1] - c.a2 * X[2] + b * v;
+  if (c.friction) x3 = x3 - c.f0 * (c.Fc * L.th) - c.f1 * (1.0 - L.th * L.th) * X[2];
+  return {X[1], X[2], x3};
 }
 template <class T, class S, class P>
 EHS_INLINE PlantState<T> plant_rhs(const BasicPlantCoefficients<S>& c, const PlantState<T>& X, const T& v, const P& ps) {

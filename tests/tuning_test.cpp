@@ -3,10 +3,13 @@
 
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "ehs/config/config.hpp"
+#include "ehs/config/json_text.hpp"
+#include "ehs/tune/ceres_search.hpp"
 #include "ehs/eval/evaluator.hpp"
 #include "ehs/optimizers/ceres_adapter.hpp"
 #include "ehs/sim/lanes.hpp"
@@ -236,6 +239,85 @@ TEST(Tune, CeresNumericIsThreadCountInvariant) {
   const auto b = ehs::to_json(ehs::tune(c, quick("ceres-lm-numeric", 2, 1, 30)));
   EXPECT_EQ(a["config"]["fuzzy"], b["config"]["fuzzy"]);
   EXPECT_EQ(a["tuned"]["objective"], b["tuned"]["objective"]);
+}
+
+TEST(Tune, CeresHorizonContinuationBeatsPlainCeresAndTheStart) {
+  // FL + paired rules (chaotic over the full horizon): plain LM stops after a few iterations at
+  // 384 % of the heuristic set's MSE; solved from 2 s up, it ends far below the heuristic set.
+  ehs::Config plain_c = ehs::load_config(paper("fl_equal.json"));
+  plain_c.tuning.ceres_first_horizon_s = 0;
+  const ehs::Config cont_c = ehs::load_config(paper("fl_equal.json"));  // the default: 2 s, x2
+  const auto plain = ehs::to_json(ehs::tune(plain_c, quick("ceres-lm", 2, 1, 300)));
+  const auto cont = ehs::to_json(ehs::tune(cont_c, quick("ceres-lm", 2, 1, 300)));
+  EXPECT_FALSE(plain.contains("ceres_continuation"));
+  const double m_plain = plain["tuned"]["metrics"]["mse"], m_cont = cont["tuned"]["metrics"]["mse"];
+  const double m_start = cont["start"]["metrics"]["mse"], m_ref = cont["reference"]["metrics"]["mse"];
+  EXPECT_LE(m_cont, m_plain);
+  EXPECT_LE(m_cont, m_start);
+  EXPECT_LT(m_cont, 0.5 * m_ref);  // measured: 8.5 % of the heuristic set (plain: 384 %)
+  EXPECT_GT(m_plain, m_ref);
+  // Stage 0 is the plain solve (the same run as `plain`), then 2, 4, ..., 32 s and the full
+  // horizon; the tuned point is the best of them and the start.
+  const auto& st = cont["ceres_continuation"]["stages"];
+  ASSERT_EQ(st.size(), 7u);
+  EXPECT_EQ(st[0]["horizon_s"].get<double>(), cont_c.spec.sim.horizon_s);
+  EXPECT_EQ(st[0]["objective"].get<double>(), plain["tuned"]["objective"].get<double>());
+  EXPECT_EQ(st[1]["horizon_s"].get<double>(), 2.0);
+  EXPECT_EQ(st[6]["horizon_s"].get<double>(), cont_c.spec.sim.horizon_s);
+  double best = m_start;
+  for (const auto& x : st) best = std::min(best, x["objective"].get<double>());
+  EXPECT_EQ(cont["tuned"]["objective"].get<double>(), best);
+  // The tuned metrics are the full horizon's: a plain simulation of the document replays them.
+  EXPECT_EQ(ehs::run_config(ehs::parse_config(cont, "tuned.json")).mse, m_cont);
+}
+
+TEST(Tune, CeresContinuationIsThreadCountInvariant) {
+  const ehs::Config c = ehs::load_config(paper("fl_equal.json"));
+  const auto a = ehs::to_json(ehs::tune(c, quick("ceres-lm", 1, 1, 100)));
+  const auto b = ehs::to_json(ehs::tune(c, quick("ceres-lm", 2, 1, 100)));
+  ASSERT_TRUE(a.contains("ceres_continuation"));
+  EXPECT_EQ(a["config"]["fuzzy"], b["config"]["fuzzy"]);
+  EXPECT_EQ(a["tuned"]["objective"], b["tuned"]["objective"]);
+  EXPECT_EQ(a["evaluations"], b["evaluations"]);
+  EXPECT_EQ(a["ceres_continuation"], b["ceres_continuation"]);
+}
+
+TEST(Tune, CeresContinuationOptionIsValidated) {
+  auto msg = [](const nlohmann::json& v) {
+    nlohmann::json j = ehs::read_json_file(paper("fl_equal.json"));
+    j["tuning"] = {{"ceres_continuation", v}};
+    try {
+      ehs::parse_config(j, "c.json");
+    } catch (const ehs::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(msg({{"factor", 1}}).rfind("c.json: /tuning/ceres_continuation/factor: ", 0), 0u) << msg({{"factor", 1}});
+  EXPECT_EQ(msg({{"first_horizon_s", 0}}).rfind("c.json: /tuning/ceres_continuation/first_horizon_s: ", 0), 0u);
+  EXPECT_EQ(msg({{"first_horizon_s", -2}}).rfind("c.json: /tuning/ceres_continuation/first_horizon_s: ", 0), 0u);
+  EXPECT_EQ(msg({{"frist_horizon_s", 2}}).rfind("c.json: /tuning/ceres_continuation/frist_horizon_s: ", 0), 0u);
+  EXPECT_EQ(msg("on"), "c.json: /tuning/ceres_continuation: is a string (expected true, false, or "
+                       "{\"first_horizon_s\": s > 0, \"factor\": f > 1})");
+  for (const auto& v : {nlohmann::json({{"factor", 1}}), nlohmann::json("on"), nlohmann::json(3)})
+    EXPECT_EQ(msg(v).find('\n'), std::string::npos);
+  // Off and a custom schedule round-trip through the config JSON; the default is not written.
+  const ehs::Config off = ehs::parse_config([] {
+    nlohmann::json j = ehs::read_json_file(paper("fl_equal.json"));
+    j["tuning"] = {{"ceres_continuation", false}};
+    return j;
+  }(), "c.json");
+  EXPECT_EQ(off.tuning.ceres_first_horizon_s, 0.0);
+  EXPECT_EQ(ehs::to_json(off)["tuning"]["ceres_continuation"], false);
+  nlohmann::json j = ehs::read_json_file(paper("fl_equal.json"));
+  j["tuning"] = {{"ceres_continuation", {{"first_horizon_s", 5}, {"factor", 3}}}};
+  const ehs::Config custom = ehs::parse_config(j, "c.json");
+  EXPECT_EQ(custom.tuning.ceres_first_horizon_s, 5.0);
+  EXPECT_EQ(custom.tuning.ceres_horizon_factor, 3.0);
+  EXPECT_EQ(ehs::to_json(custom)["tuning"]["ceres_continuation"]["factor"], 3.0);
+  EXPECT_FALSE(ehs::to_json(ehs::load_config(paper("fl_equal.json")))["tuning"].contains("ceres_continuation"));
+  EXPECT_EQ(ehs::continuation_horizons(5, 3, 62.8), (std::vector<double>{5, 15, 45, 62.8}));
+  EXPECT_EQ(ehs::continuation_horizons(0, 2, 62.8), (std::vector<double>{62.8}));
 }
 
 TEST(Tune, CobylaBeatsTheHeuristicSetOnTheSmPreset) {

@@ -1,6 +1,8 @@
 #include "ehs/config/enum_names.hpp"
 #include "sections.hpp"
 
+#include <limits>
+
 namespace ehs {
 
 /// One limit of tuning.constraints: a number > 0, "reference", "start", or {"reference": F} /
@@ -115,6 +117,23 @@ TuningSpec parse_tuning(JsonReader r, bool has_reference) {
       r.fail("continuation", "is " + std::to_string(n) + " without a chattering limit (expected /tuning/constraints/chattering_max too)");
   }
   t.replica_aggregate = read_enum(r, "replica_aggregate", ReplicaAggregate::median, kReplicaAggregateNames);
+  if (r.has_value("ceres_continuation")) {
+    const nlohmann::json& v = r.raw("ceres_continuation");
+    if (v.is_boolean()) {
+      if (!v.get<bool>()) t.ceres_first_horizon_s = 0;
+    } else if (v.is_object()) {
+      JsonReader k = r.object("ceres_continuation");
+      t.ceres_first_horizon_s = k.number("first_horizon_s", TuningSpec::kCeresFirstHorizonS, JsonReader::positive());
+      t.ceres_horizon_factor = k.number("factor", TuningSpec::kCeresHorizonFactor,
+                                        {1.0, std::numeric_limits<double>::infinity(), true, false});
+      k.finish();
+    } else {
+      r.fail("ceres_continuation", "is " + json_type_name(v) +
+                                       " (expected true, false, or {\"first_horizon_s\": s > 0, \"factor\": f > 1})");
+    }
+  } else {
+    r.accept("ceres_continuation");
+  }
   r.finish();
   return t;
 }
@@ -140,6 +159,10 @@ nlohmann::json tuning_json(const TuningSpec& u) {
   if (u.replicas != 1) j["replicas"] = u.replicas;
   if (u.continuation != 0) j["continuation"] = u.continuation;
   if (u.replica_aggregate != ReplicaAggregate::median) j["replica_aggregate"] = name_of(u.replica_aggregate);
+  if (u.ceres_first_horizon_s <= 0)
+    j["ceres_continuation"] = false;
+  else if (u.ceres_first_horizon_s != TuningSpec::kCeresFirstHorizonS || u.ceres_horizon_factor != TuningSpec::kCeresHorizonFactor)
+    j["ceres_continuation"] = {{"first_horizon_s", u.ceres_first_horizon_s}, {"factor", u.ceres_horizon_factor}};
   return j;
 }
 

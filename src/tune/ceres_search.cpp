@@ -1,5 +1,7 @@
 #include "ehs/tune/ceres_search.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -65,6 +67,70 @@ RunResult ceres_search(const CeresMethod& m, const std::vector<SimSpec>& scenari
     }
     x = acc.x;
     if (!improved || r.interrupted) break;
+  }
+  return acc;
+}
+
+std::vector<double> continuation_horizons(double first_s, double factor, double horizon_s) {
+  std::vector<double> h;
+  if (first_s > 0 && factor > 1)
+    for (double x = first_s; x < horizon_s * (1 - 1e-9); x *= factor) h.push_back(x);
+  h.push_back(horizon_s);
+  return h;
+}
+
+RunResult ceres_continuation(const CeresMethod& m, const std::vector<SimSpec>& scenarios, const Parameterization& par,
+                             const std::vector<double>& x0, const StopCriteria& stop, int threads, const ProgressFn& pf,
+                             const std::vector<double>& horizons,
+                             const std::function<double(const std::vector<double>&)>& full,
+                             std::vector<CeresStage>* stages) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunResult acc;
+  acc.x = x0;
+  acc.f = full(x0);
+  acc.stop_reason = "the start is the best point on the full horizon";
+  std::vector<double> x = x0;
+  // Stage 0 is the plain solve (full horizon, from x0), so that the result is never worse than
+  // plain Ceres: on a smooth loop (SM + grid) it can be the better one.
+  std::vector<double> stage_h = horizons;
+  if (horizons.size() > 1) stage_h.insert(stage_h.begin(), horizons.back());
+  for (std::size_t i = 0; i < stage_h.size(); ++i) {
+    const double h = stage_h[i];
+    if (i == 1) x = x0;  // the continuation proper starts from x0 too
+    std::vector<SimSpec> cut = scenarios;
+    bool empty = false;
+    for (auto& s : cut) {
+      if (h < s.sim.horizon_s) {
+        s.sim.horizon_s = h;
+        s.tables = make_tables(s);
+      }
+      empty |= window_samples(s) == 0;
+    }
+    if (empty) continue;  // a stage before the metric window starts
+    StopCriteria st = stop;
+    if (stop.max_time_s > 0) {
+      const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (used >= stop.max_time_s) break;
+      st.max_time_s = stop.max_time_s - used;
+    }
+    const long offset = acc.evaluations;
+    ProgressFn spf;
+    if (pf) spf = [&](int evals, double best) { return pf(static_cast<int>(offset + evals), best); };
+    RunResult r = ceres_search(m, cut, par, x, st, threads, spf);
+    if (r.x.empty()) break;
+    const double f = full(r.x);
+    acc.evaluations += r.evaluations;
+    if (stages) stages->push_back({h, f, r.evaluations});
+    if (f < acc.f) {
+      acc.f = f;
+      acc.x = r.x;
+      acc.iterations = r.iterations;
+      acc.stop_reason = r.stop_reason;
+      acc.history.push_back({static_cast<int>(acc.evaluations), f});
+    }
+    acc.interrupted = r.interrupted;
+    x = r.x;
+    if (r.interrupted) break;
   }
   return acc;
 }

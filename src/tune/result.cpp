@@ -184,6 +184,13 @@ json to_json(const TuneResult& r) {
     doc["continuation"] = {{"levels", c->levels}, {"uncompensated_chattering", c->uncompensated_chattering},
                            {"steps", steps}};
   }
+  if (const auto& c = r.ceres_continuation) {
+    json steps = json::array();
+    for (const auto& st : c->stages)
+      steps.push_back({{"horizon_s", st.horizon_s}, {"objective", finite_or_null(st.objective)},
+                       {"evaluations", st.evaluations}});
+    doc["ceres_continuation"] = {{"first_horizon_s", c->first_horizon_s}, {"factor", c->factor}, {"stages", steps}};
+  }
   doc["wall_time_s"] = r.wall_time_s;
   return doc;
 }
@@ -281,6 +288,16 @@ TuneResult tune_result_from_json(const json& j, const std::string& file) {
                           x.integer<long>("evaluations")});
     }
     r.continuation = cs;
+  }
+  if (d.has("ceres_continuation")) {
+    const Reader c = d.at("ceres_continuation");
+    CeresContinuationSummary cs{c.num("first_horizon_s"), c.num("factor"), {}};
+    const Reader st = c.at("stages");
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const Reader x = st.at(i);
+      cs.stages.push_back({x.num("horizon_s"), x.num("objective"), x.integer<long>("evaluations")});
+    }
+    r.ceres_continuation = cs;
   }
   r.wall_time_s = d.num("wall_time_s");
   return r;

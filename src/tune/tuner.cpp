@@ -310,6 +310,14 @@ TuneResult tune(const Config& c, const TuneOptions& o) {
   };
 
   std::vector<RunResult> runs(starts.size());
+  // tuning.ceres_continuation: the stage horizons up to the longest scenario's (none = plain Ceres).
+  std::vector<double> horizons;
+  std::vector<std::vector<CeresStage>> stages(starts.size());
+  if (cm && c.tuning.ceres_first_horizon_s > 0) {
+    double T = 0;
+    for (const auto& s : scenarios) T = std::max(T, s.sim.horizon_s);
+    horizons = continuation_horizons(c.tuning.ceres_first_horizon_s, c.tuning.ceres_horizon_factor, T);
+  }
   std::vector<std::exception_ptr> errors(starts.size());
   auto run_start = [&](std::size_t k, const std::shared_ptr<const Evaluator>& e) {
     try {
@@ -324,7 +332,13 @@ TuneResult tune(const Config& c, const TuneOptions& o) {
         const TuningProblem prob(e, c.tuning.order_constraints, mcs);
         runs[k] = nlopt_minimize(make_any(prob), o.method, starts[k], o.stop, seed_k, use_constraints, pf);
       } else {
-        runs[k] = ceres_search(*cm, scenarios, par, starts[k], o.stop, e->threads(), pf);
+        if (!horizons.empty()) {
+          const auto full = [&e](const std::vector<double>& x) { return e->evaluate(x).objective; };
+          runs[k] = ceres_continuation(*cm, scenarios, par, starts[k], o.stop, e->threads(), pf, horizons, full,
+                                       &stages[k]);
+        } else {
+          runs[k] = ceres_search(*cm, scenarios, par, starts[k], o.stop, e->threads(), pf);
+        }
         // Re-score with the plain evaluator: the reported objective is the same number for every method.
         runs[k].f = e->evaluate(runs[k].x).objective;
       }
@@ -463,6 +477,9 @@ TuneResult tune(const Config& c, const TuneOptions& o) {
   }
   r.stop_reason = best.stop_reason;
   r.history = best.history;
+  if (!horizons.empty())
+    r.ceres_continuation = CeresContinuationSummary{c.tuning.ceres_first_horizon_s, c.tuning.ceres_horizon_factor,
+                                                    stages[*best_k]};
   r.sensitivity = kv_sensitivity(c, par, obj, threads, tuned_spec);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

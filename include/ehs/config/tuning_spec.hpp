@@ -36,6 +36,12 @@ struct TuningSpec {
   int replicas = 1;                ///< K: the nominal loop plus K-1 copies with kv perturbed by ~1e-9
   int continuation = 0;            ///< N >= 2: reach chattering_max through N-1 warm-started levels from the uncompensated loop
   ReplicaAggregate replica_aggregate = ReplicaAggregate::median;
+  /// Horizon continuation of the Ceres methods (`tuning.ceres_continuation`): solve on
+  /// first_horizon_s, then on horizons `factor` times longer, up to the simulation horizon, each
+  /// stage warm-started from the last (see ceres_continuation()). first_horizon_s = 0: off.
+  double ceres_first_horizon_s = kCeresFirstHorizonS;
+  double ceres_horizon_factor = kCeresHorizonFactor;
+  static constexpr double kCeresFirstHorizonS = 2.0, kCeresHorizonFactor = 2.0;
   bool has_constraints() const { return chattering_max.set() || effort_max.set() || max_abs_e_max.set(); }
 };
 

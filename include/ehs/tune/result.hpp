@@ -17,6 +17,7 @@
 #include "ehs/config/config.hpp"
 #include "ehs/optimizers/problem.hpp"
 #include "ehs/sim/metrics.hpp"
+#include "ehs/tune/ceres_search.hpp"
 #include "ehs/tune/sensitivity.hpp"
 
 namespace ehs {
@@ -118,6 +119,13 @@ struct ContinuationSummary {
   std::vector<ContinuationStep> steps;
 };
 
+/// tuning.ceres_continuation as run: the stages of the best start (horizon, full-horizon
+/// objective of its optimum, evaluations).
+struct CeresContinuationSummary {
+  double first_horizon_s = 0, factor = 0;
+  std::vector<CeresStage> stages;
+};
+
 struct TuneResult {
   std::string tool_name = "ehstune", tool_version;
   bool complete = true;  ///< false when the progress callback stopped the search
@@ -144,6 +152,7 @@ struct TuneResult {
   std::vector<HistoryPoint> history;  ///< best-so-far of the winning start
   KvSensitivity sensitivity;
   std::optional<ContinuationSummary> continuation;
+  std::optional<CeresContinuationSummary> ceres_continuation;
   double wall_time_s = 0;
 
   bool feasible() const { return !constraints || constraints->feasible; }

@@ -580,12 +580,12 @@ TEST_F(Report, HeadlineFigureHasEveryCompensatorInTheMseChatteringPlane) {
 }
 
 TEST(ReportFront, NonDominatedTunedResultsAreJoined) {
-  // Three tuned SM results: the 10-evaluation one, the committed COBYLA and DIRECT-L ones; the
+  // Three tuned SM results: the committed COBYLA, DIRECT-L and (grid-rule) Ceres ones; the
   // front joins the points no other tuned result beats in both MSE and chattering.
   const fs::path dir = fs::temp_directory_path() / ("ehs_report_front_" + std::to_string(::getpid()));
   const std::string res = std::string(EHS_SOURCE_DIR) + "/results/paper/";
   const std::vector<std::string> files{res + "sm_sat_equal.cobyla.json", res + "sm_sat_equal.direct-l.json",
-                                       res + "sm_sat_equal.ceres-lm.json"};
+                                       res + "sm_sat_equal_grid.ceres-lm.json"};
   ehs::ReportOptions o;
   o.gnuplot = true;
   ehs::write_report(files, (dir / "r").string(), o);
@@ -602,7 +602,7 @@ TEST(ReportFront, NonDominatedTunedResultsAreJoined) {
     if (!dominated) front.push_back(a);
   }
   std::sort(front.begin(), front.end());
-  ASSERT_GE(front.size(), 2u);  // direct-l: lowest MSE, ceres-lm: lowest chattering
+  ASSERT_GE(front.size(), 2u);  // direct-l: lowest MSE, ceres-lm (grid rules): lowest chattering
   bool found = false;
   for (std::size_t i = 0; i < titles.size(); ++i)
     if (titles[i] == "front of the tuned SM (sat) results") {

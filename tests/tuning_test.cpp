@@ -234,7 +234,8 @@ TEST(Tune, ParallelMultiStartEqualsSerial) {
 }
 
 TEST(Tune, CeresNumericIsThreadCountInvariant) {
-  const ehs::Config c = ehs::load_config(paper("sm_sat_equal_grid.json"));
+  ehs::Config c = ehs::load_config(paper("sm_sat_equal_grid.json"));
+  c.tuning.ceres_first_horizon_s = 0;  // one plain solve (the continuation has its own thread-count test)
   const auto a = ehs::to_json(ehs::tune(c, quick("ceres-lm-numeric", 1, 1, 30)));
   const auto b = ehs::to_json(ehs::tune(c, quick("ceres-lm-numeric", 2, 1, 30)));
   EXPECT_EQ(a["config"]["fuzzy"], b["config"]["fuzzy"]);

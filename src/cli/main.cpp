@@ -1,6 +1,7 @@
 // ehstune command line: a thin layer over the ehs library (see README.md "CLI"). main builds the
 // CLI11 app from the subcommands (src/cli/<command>_command.hpp) and dispatches to the one given.
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -126,6 +127,11 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Ceres logs through glog, whose lines reach stderr without InitGoogleLogging (e.g. "Terminating:
+  // Number of consecutive invalid steps ..." when a short-horizon Ceres stage ends on diverging
+  // candidates). ehstune states every solver's stop reason in its own output, so only glog's
+  // fatal messages (a failed CHECK) are let through.
+  FLAGS_minloglevel = google::GLOG_FATAL;
 #ifdef EHS_WITH_MPI
   // MPI only for `batch` (not --merge) and `sweep`, and only under mpirun/srun: a plain
   // `ehstune` (a Slurm array task, a test) never starts it, nor does any other command, which

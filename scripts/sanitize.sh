@@ -28,6 +28,14 @@ cmake --build build-asan -j"$jobs"
 # checks (stack use after return, init order) cost little here.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# Longest tests first: ctest orders a parallel run by the durations of earlier runs
+# (Testing/Temporary/CTestCostData.txt), which a fresh build dir lacks, and then runs the tests
+# in file order, so the two one-minute lane tests near the end of the list ran last, one per
+# core, for a minute of tail. scripts/asan-test-costs.txt is that file from a clean-clone run
+# (2026-12-21, ctest's own format; a test it lacks counts as cost 0 and runs last). Refresh it
+# by copying build-asan/Testing/Temporary/CTestCostData.txt after a run.
+mkdir -p build-asan/Testing/Temporary
+[ -f build-asan/Testing/Temporary/CTestCostData.txt ] || cp scripts/asan-test-costs.txt build-asan/Testing/Temporary/CTestCostData.txt
 # OctaveFis runs an external program (Octave) for ~2 CPU minutes; the sanitizers add nothing there.
 # The three statistical identification tests repeat fits the other Identify tests already run
 # under the sanitizers (190 s, 43 s and about 125 s here, instead of 8 s, 2 s and 12 s); the

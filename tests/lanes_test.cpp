@@ -175,11 +175,10 @@ void run_batch(const std::vector<Case>& p, const std::vector<std::size_t>& idx, 
 
 // One test per instruction set (they run in parallel under ctest -j): the ones this build and
 // CPU offer are ehs::lane_isas(); an x86-64 build has all four kernels, and one the CPU lacks is
-// skipped, by name.
-class EveryIsa : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(EveryIsa, IsBitIdenticalToSimulationsAlone) {
-  const std::string isa = GetParam();
+// skipped, by name. (Plain tests rather than a parameterized one: ctest's cost file, which
+// scripts/sanitize.sh seeds to start the long tests first, skips names with spaces, and
+// gtest_discover_tests names a parameterized test "... # GetParam() = ...".)
+void every_isa_is_bit_identical(const std::string& isa) {
   const auto isas = ehs::lane_isas();
   ASSERT_FALSE(isas.empty());
   if (std::find(isas.begin(), isas.end(), isa) == isas.end()) GTEST_SKIP() << isa << ": not offered by this build or CPU";
@@ -200,8 +199,10 @@ TEST_P(EveryIsa, IsBitIdenticalToSimulationsAlone) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Lanes, EveryIsa, ::testing::Values("generic", "sse2", "avx2", "avx512"),
-                         [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+TEST(LanesEveryIsa, GenericIsBitIdenticalToSimulationsAlone) { every_isa_is_bit_identical("generic"); }
+TEST(LanesEveryIsa, Sse2IsBitIdenticalToSimulationsAlone) { every_isa_is_bit_identical("sse2"); }
+TEST(LanesEveryIsa, Avx2IsBitIdenticalToSimulationsAlone) { every_isa_is_bit_identical("avx2"); }
+TEST(LanesEveryIsa, Avx512IsBitIdenticalToSimulationsAlone) { every_isa_is_bit_identical("avx512"); }
 
 TEST(Lanes, EveryOfferedInstructionSetHasItsTest) {
   // The list above names every kernel a build can have: a new one must be added there.

@@ -392,19 +392,14 @@ int solve_states(const Model& m, const std::vector<double>& theta, std::vector<S
   return iters;
 }
 
-/// Half the weighted sum of squares of one segment (the Ceres cost of its residual block).
-double segment_cost(const Model& m, const BasicPlantParams<double>& p, const Segment& s) {
-  const Record& r = *s.rec;
+/// Half the weighted sum of squares of one segment (the Ceres cost of its residual block):
+/// SegmentCost's residuals evaluated in double, infinite when the trajectory is not finite.
+double segment_cost(const Model& m, const std::vector<double>& theta, const Segment& s) {
+  std::vector<double> res((s.i1 - s.i0) * m.residuals_per_sample(*s.rec));
+  const double* blocks[2] = {theta.data(), s.init.data()};
+  if (!SegmentCost{&m, &s}(blocks, res.data())) return std::numeric_limits<double>::infinity();
   double sum = 0;
-  m.run(s, p, s.init.data(), [&](std::size_t i, const PlantState<double>& X, const PlantCoefficients& c) {
-    const double ex = (X[0] - r.x[i]) / m.sigma[kX];
-    sum += ex * ex;
-    if (!r.v.empty()) sum += (X[1] - r.v[i]) * (X[1] - r.v[i]) / (m.sigma[kV] * m.sigma[kV]);
-    if (!r.PL.empty()) {
-      const double e = (plant_load_pressure(c, X) - r.PL[i]) / m.sigma[kPL];
-      sum += e * e;
-    }
-  });
+  for (double r : res) sum += r * r;
   return std::isfinite(sum) ? 0.5 * sum : std::numeric_limits<double>::infinity();
 }
 
@@ -416,11 +411,10 @@ int reseed_states(const Model& m, const std::vector<double>& theta, std::vector<
   std::vector<Segment> fresh = segs;
   for (Segment& s : fresh) s.init = initial_state(*s.rec, s.i0, m.base.u_max);
   const int iters = solve_states(m, theta, fresh, max_iter, threads);
-  const BasicPlantParams<double> p = m.params(theta.data());
   std::vector<double> d(segs.size(), 0.0);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t k = 0; k < segs.size(); ++k) {
-    const double now = segment_cost(m, p, segs[k]), then = segment_cost(m, p, fresh[k]);
+    const double now = segment_cost(m, theta, segs[k]), then = segment_cost(m, theta, fresh[k]);
     if (then < now) d[k] = now - then, segs[k].init = fresh[k].init;
   }
   gain = 0;

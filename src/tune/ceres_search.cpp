@@ -107,7 +107,10 @@ RunResult ceres_continuation(const CeresMethod& m, const std::vector<SimSpec>& s
       empty |= window_samples(s) == 0;
     }
     if (empty) continue;  // a stage before the metric window starts
+    // The budget is the whole continuation's, as for one solve: each stage gets what is left.
     StopCriteria st = stop;
+    st.max_evals = stop.max_evals - static_cast<int>(acc.evaluations);
+    if (st.max_evals <= 0) break;
     if (stop.max_time_s > 0) {
       const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (used >= stop.max_time_s) break;

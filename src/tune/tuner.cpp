@@ -333,14 +333,15 @@ TuneResult tune(const Config& c, const TuneOptions& o) {
         runs[k] = nlopt_minimize(make_any(prob), o.method, starts[k], o.stop, seed_k, use_constraints, pf);
       } else {
         if (!horizons.empty()) {
+          // (f is already the plain evaluator's objective: `full` scored every stage with it.)
           const auto full = [&e](const std::vector<double>& x) { return e->evaluate(x).objective; };
           runs[k] = ceres_continuation(*cm, scenarios, par, starts[k], o.stop, e->threads(), pf, horizons, full,
                                        &stages[k]);
         } else {
           runs[k] = ceres_search(*cm, scenarios, par, starts[k], o.stop, e->threads(), pf);
+          // Re-score with the plain evaluator: the reported objective is the same number for every method.
+          runs[k].f = e->evaluate(runs[k].x).objective;
         }
-        // Re-score with the plain evaluator: the reported objective is the same number for every method.
-        runs[k].f = e->evaluate(runs[k].x).objective;
       }
     } catch (...) {
       errors[k] = std::current_exception();

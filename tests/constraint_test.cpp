@@ -188,6 +188,88 @@ TEST(Constraints, ContinuationClimbsFromTheUncompensatedLoopToTheLimit) {
   EXPECT_EQ(d["config_hash"], ehs::config_hash(c));
 }
 
+// tuning.profile "deploy": the measured settings of results/deploy/README.md, expanded at parse
+// time per config (reference or start, paired or grid, FL or SM), each key overridable, and
+// written back expanded, so that a resolved config means the same without the profile.
+TEST(TuningProfile, DeployExpandsToTheMeasuredSettingsPerConfig) {
+  auto with = [](const std::string& file, const nlohmann::json& tuning, bool drop_reference = false) {
+    nlohmann::json j = ehs::read_json_file(paper(file));
+    if (drop_reference) j.erase("reference");
+    j["tuning"] = tuning;
+    return ehs::parse_config(j, file);
+  };
+  using B = ehs::ConstraintLimit::Basis;
+  const ehs::Config fl = with("fl_equal.json", {{"profile", "deploy"}});
+  EXPECT_EQ(fl.tuning.profile, ehs::TuningProfile::deploy);
+  EXPECT_FALSE(fl.tuning.odd);
+  EXPECT_EQ(fl.tuning.chattering_max.basis, B::reference);
+  EXPECT_EQ(fl.tuning.chattering_max.value, 1.0);
+  EXPECT_EQ(fl.tuning.effort_max.basis, B::reference);
+  EXPECT_EQ(fl.tuning.effort_max.value, 1.1);
+  EXPECT_FALSE(fl.tuning.max_abs_e_max.set());
+  EXPECT_EQ(fl.tuning.replicas, 8);
+  EXPECT_EQ(fl.tuning.continuation, 6);
+  const ehs::Config sm = with("sm_sat_equal.json", {{"profile", "deploy"}});
+  EXPECT_EQ(sm.tuning.replicas, 8);
+  EXPECT_EQ(sm.tuning.continuation, 0);  // SM: one search (its searches end on the effort limit)
+  const ehs::Config grid = with("fl_equal_grid.json", {{"profile", "deploy"}});
+  EXPECT_EQ(grid.tuning.replicas, 1);    // the grid loops are not chaotic
+  EXPECT_EQ(grid.tuning.continuation, 0);
+  const ehs::Config no_ref = with("fl_equal.json", {{"profile", "deploy"}}, true);
+  EXPECT_EQ(no_ref.tuning.chattering_max.basis, B::start);
+  EXPECT_EQ(no_ref.tuning.effort_max.basis, B::start);
+  // Explicit keys win; a constraints object replaces the profile's limits ({} removes them, and
+  // the profile's continuation with them).
+  const ehs::Config own = with("fl_equal.json", {{"profile", "deploy"}, {"symmetry", "odd"}, {"replicas", 4},
+                                                 {"constraints", {{"chattering_max", 100}}}});
+  EXPECT_TRUE(own.tuning.odd);
+  EXPECT_EQ(own.tuning.replicas, 4);
+  EXPECT_EQ(own.tuning.chattering_max.basis, B::value);
+  EXPECT_FALSE(own.tuning.effort_max.set());
+  EXPECT_EQ(own.tuning.continuation, 6);
+  const ehs::Config none = with("fl_equal.json", {{"profile", "deploy"}, {"constraints", nlohmann::json::object()}});
+  EXPECT_FALSE(none.tuning.has_constraints());
+  EXPECT_EQ(none.tuning.continuation, 0);
+  // Written back expanded: the resolved config reads the same without the profile key.
+  const nlohmann::json j = ehs::to_json(fl);
+  EXPECT_FALSE(j["tuning"].contains("profile"));
+  EXPECT_EQ(j["tuning"]["symmetry"], "free");
+  EXPECT_EQ(j["tuning"]["continuation"], 6);
+  EXPECT_EQ(ehs::to_json(ehs::parse_config(j, "x.json")), j);
+  EXPECT_EQ(ehs::config_hash(ehs::parse_config(j, "x.json")), ehs::config_hash(fl));
+  // "study" is the default: the same resolved config as no tuning section at all.
+  EXPECT_EQ(ehs::to_json(with("fl_equal.json", {{"profile", "study"}})), ehs::to_json(ehs::load_config(paper("fl_equal.json"))));
+}
+
+TEST(TuningProfile, BadProfileAndCeresWithTheDeployProfileAreOneLineErrors) {
+  nlohmann::json j = ehs::read_json_file(paper("fl_equal.json"));
+  j["tuning"] = {{"profile", "deplyo"}};
+  try {
+    ehs::parse_config(j, "c.json");
+    FAIL() << "no error";
+  } catch (const ehs::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.json: /tuning/profile: is \"deplyo\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean \"deploy\""), std::string::npos) << e.what();
+  }
+  j["tuning"] = {{"profile", "deploy"}};
+  try {
+    ehs::check_tunable(ehs::parse_config(j, "c.json"), "ceres-lm");
+    FAIL() << "no error";
+  } catch (const ehs::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "c.json: /tuning/constraints: are not supported by ceres-lm (the \"deploy\" profile sets them) (expected no "
+              "constraints with a Ceres method; use cobyla, isres or another NLopt method, or \"profile\": \"study\")");
+  }
+}
+
+// The bundled default config tunes with the deploy profile: what the README's first command runs.
+TEST(TuningProfile, TheBundledDefaultConfigUsesTheDeployProfile) {
+  const ehs::Config c = ehs::load_config(std::string(EHS_SOURCE_DIR) + "/configs/default.json");
+  EXPECT_EQ(c.tuning.profile, ehs::TuningProfile::deploy);
+  EXPECT_EQ(c.tuning.chattering_max.basis, ehs::ConstraintLimit::Basis::reference);
+  EXPECT_EQ(c.tuning.replicas, 8);
+}
+
 // --- the CLI end to end ---
 
 class ConstraintCli : public ::testing::Test {

@@ -100,7 +100,8 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   else r.accept("fuzzy");
   if (r.has_value("reference")) c.reference = parse_fuzzy(r.object("reference"), c.spec.controller.type);
   else r.accept("reference");
-  c.tuning = parse_tuning(r.object("tuning"), c.reference.has_value());
+  c.tuning = parse_tuning(r.object("tuning"), {c.reference.has_value(), !c.fuzzy || c.fuzzy->rules == RuleBase::paired,
+                                               c.spec.controller.type == ControllerType::fl});
   if (allow_scenarios && r.has_value("scenarios")) {
     const nlohmann::json base = to_json(c);  // before scenarios_json is set: the nominal config
     c.scenarios_json = r.raw("scenarios");

@@ -19,8 +19,13 @@ nlohmann::json plant_json(const PlantParams& p);
 ControllerParams parse_controller(JsonReader r);
 nlohmann::json controller_json(const ControllerParams& k);
 
-/// `has_reference`: the config has a reference section (a constraint may be relative to it).
-TuningSpec parse_tuning(JsonReader r, bool has_reference);
+/// What the tuning section's defaults depend on (`tuning.profile` "deploy").
+struct TuningContext {
+  bool has_reference = false;  ///< the config has a reference section (a constraint may be relative to it)
+  bool paired = true;          ///< the fuzzy section's rules are paired (the chaotic loops)
+  bool fl = true;              ///< the controller is feedback linearization
+};
+TuningSpec parse_tuning(JsonReader r, const TuningContext& cx);
 nlohmann::json tuning_json(const TuningSpec& u);
 
 }  // namespace ehs

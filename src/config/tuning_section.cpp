@@ -54,8 +54,30 @@ static nlohmann::json limit_json(const ConstraintLimit& l) {
   return nullptr;
 }
 
-TuningSpec parse_tuning(JsonReader r, bool has_reference) {
+/// The built-in value of every key the profile sets (see TuningProfile).
+static TuningSpec profile_defaults(TuningProfile p, const TuningContext& cx) {
   TuningSpec t;
+  t.profile = p;
+  if (p == TuningProfile::deploy) {
+    // results/deploy/README.md: free symmetry wins every odd/free pair; the chattering and
+    // effort limits make the tuned set one an engineer would deploy; the paired loops are
+    // chaotic (8 kv replicas, median); FL + paired rules reaches the chattering limit far
+    // better by climbing from the uncompensated loop (5 levels), SM's searches end on the effort
+    // limit either way and one search is better there.
+    t.odd = false;
+    const auto basis = cx.has_reference ? ConstraintLimit::Basis::reference : ConstraintLimit::Basis::start;
+    t.chattering_max = {basis, 1.0};
+    t.effort_max = {basis, 1.1};
+    t.replicas = cx.paired ? 8 : 1;
+    t.continuation = cx.paired && cx.fl ? 6 : 0;
+  }
+  return t;
+}
+
+TuningSpec parse_tuning(JsonReader r, const TuningContext& cx) {
+  const bool has_reference = cx.has_reference;
+  const TuningSpec d = profile_defaults(read_enum(r, "profile", TuningProfile::study, kTuningProfileNames), cx);
+  TuningSpec t = d;
   if (r.has_value("free")) {
     const auto& fr = r.raw("free");
     if (!fr.is_array() || fr.empty())
@@ -82,7 +104,7 @@ TuningSpec parse_tuning(JsonReader r, bool has_reference) {
   } else {
     r.accept("free");
   }
-  t.odd = r.choice("symmetry", "odd", {"odd", "free"}) == "odd";
+  t.odd = r.choice("symmetry", d.odd ? "odd" : "free", {"odd", "free"}) == "odd";
   {
     JsonReader b = r.object("bounds");
     t.max_center_e = b.number("max_center_e", 0.0, JsonReader::non_negative());
@@ -95,7 +117,7 @@ TuningSpec parse_tuning(JsonReader r, bool has_reference) {
   t.w_chattering = r.number("w_chattering", 0.0, JsonReader::non_negative());
   t.w_effort = r.number("w_effort", 0.0, JsonReader::non_negative());
   t.divergence_penalty = r.number("divergence_penalty", 1.0, JsonReader::positive());
-  if (r.has_value("constraints")) {
+  if (r.has_value("constraints")) {  // given: exactly these (so {} removes the profile's)
     JsonReader k = r.object("constraints");
     t.chattering_max = parse_limit(k, "chattering_max", "V/s", has_reference);
     t.effort_max = parse_limit(k, "effort_max", "V^2", has_reference);
@@ -105,15 +127,16 @@ TuningSpec parse_tuning(JsonReader r, bool has_reference) {
     r.accept("constraints");
   }
   {
-    const std::uint64_t k = r.unsigned_integer("replicas", 1);
+    const std::uint64_t k = r.unsigned_integer("replicas", static_cast<std::uint64_t>(d.replicas));
     if (k < 1 || k > 64) r.fail("replicas", "is " + std::to_string(k) + " (expected an integer from 1 to 64)");
     t.replicas = static_cast<int>(k);
   }
   {
-    const std::uint64_t n = r.unsigned_integer("continuation", 0);
+    const std::uint64_t n = r.unsigned_integer("continuation", static_cast<std::uint64_t>(d.continuation));
     if (n == 1 || n > 100) r.fail("continuation", "is " + std::to_string(n) + " (expected 0 = off, or 2 to 100 levels)");
     t.continuation = static_cast<int>(n);
-    if (n > 0 && !t.chattering_max.set())
+    if (!r.has_value("continuation") && !t.chattering_max.set()) t.continuation = 0;  // the profile's, without its limit
+    else if (n > 0 && !t.chattering_max.set())
       r.fail("continuation", "is " + std::to_string(n) + " without a chattering limit (expected /tuning/constraints/chattering_max too)");
   }
   t.replica_aggregate = read_enum(r, "replica_aggregate", ReplicaAggregate::median, kReplicaAggregateNames);

@@ -190,9 +190,12 @@ void check_tunable(const Config& c, const std::string& method) {
   if (ceres && c.scenarios.aggregate != Aggregate::mean)
     throw ConfigError(c.file + ": /scenarios/aggregate: is \"" + name_of(c.scenarios.aggregate) + "\" (expected \"mean\" with " +
                       method + ": least squares minimizes the mean MSE)");
+  // With "profile": "deploy" the limits and replicas may come from the profile: say so.
+  const std::string by_profile = c.tuning.profile == TuningProfile::deploy ? " (the \"deploy\" profile sets them)" : "";
   if (ceres && c.tuning.has_constraints())
-    throw ConfigError(c.file + ": /tuning/constraints: are not supported by " + method +
-                      " (expected no constraints with a Ceres method; use cobyla, isres or another NLopt method)");
+    throw ConfigError(c.file + ": /tuning/constraints: are not supported by " + method + by_profile +
+                      " (expected no constraints with a Ceres method; use cobyla, isres or another NLopt method" +
+                      (by_profile.empty() ? ")" : ", or \"profile\": \"study\")"));
   if (ceres && c.tuning.replicas != 1)
     throw ConfigError(c.file + ": /tuning/replicas: is " + std::to_string(c.tuning.replicas) + ", not supported by " +
                       method + " (expected 1 with a Ceres method; use an NLopt method)");

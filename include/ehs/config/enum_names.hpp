@@ -37,6 +37,8 @@ inline constexpr EnumName<Aggregate> kAggregateNames[] = {
     {Aggregate::mean, "mean"}, {Aggregate::max, "max"}, {Aggregate::cvar, "cvar"}};
 inline constexpr EnumName<ReplicaAggregate> kReplicaAggregateNames[] = {
     {ReplicaAggregate::median, "median"}, {ReplicaAggregate::mean, "mean"}, {ReplicaAggregate::max, "max"}};
+inline constexpr EnumName<TuningProfile> kTuningProfileNames[] = {{TuningProfile::study, "study"},
+                                                                  {TuningProfile::deploy, "deploy"}};
 
 /// The name of `v` in `table` (the first entry's when absent, which no table allows).
 template <class E, std::size_t N>
@@ -64,6 +66,7 @@ inline const char* name_of(TNorm t) { return name_in(kTNormNames, t); }
 inline const char* name_of(Precision p) { return name_in(kPrecisionNames, p); }
 inline const char* name_of(FluctuationProfile p) { return name_in(kFluctuationProfileNames, p); }
 inline const char* name_of(ReplicaAggregate a) { return name_in(kReplicaAggregateNames, a); }
+inline const char* name_of(TuningProfile p) { return name_in(kTuningProfileNames, p); }
 inline const char* name_of(Aggregate a) { return name_in(kAggregateNames, a); }
 
 }  // namespace ehs

@@ -8,6 +8,14 @@ namespace ehs {
 /// How the K replicas of a candidate become one value (`tuning.replica_aggregate`).
 enum class ReplicaAggregate { median, mean, max };
 
+/// `tuning.profile`: the defaults of the keys a config leaves out. `study` (the default): the
+/// unconstrained tuning of the study's comparison (odd symmetry, no constraints, 1 replica);
+/// `deploy`: the settings measured best for a compensator to deploy (results/deploy/README.md):
+/// free symmetry, chattering <= the reference set's (or the start's, without a reference) and
+/// effort <= 1.1x, 8 kv replicas for paired rules, continuation 6 for FL + paired rules. Only the
+/// expanded keys are written back (tuning_json), so a resolved config reads the same without it.
+enum class TuningProfile { study, deploy };
+
 /// A limit of a tuning constraint (`tuning.constraints`): a value in the metric's unit, or a
 /// factor times the same measure of the reference (the study's heuristic set) or of the start,
 /// on the same scenarios and replicas.
@@ -20,6 +28,7 @@ struct ConstraintLimit {
 
 /// Tuning section (see README "tuning"). Parsed and validated with the rest of the config.
 struct TuningSpec {
+  TuningProfile profile = TuningProfile::study;  ///< where the defaults came from (not written back)
   bool free_centers_e = true, free_centers_de = true, free_outputs = true;
   bool odd = true;                 ///< symmetry "odd" (else "free")
   double max_center_e = 0;         ///< bound of the outermost e centre (0 = 4x the start's)

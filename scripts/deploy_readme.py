@@ -47,6 +47,10 @@ def row(ctl, rules, how, f, target, evals=None, wall=None):
         g(wall if wall is not None else d["wall_time_s"], 3), f))
 
 
+# The bundled default config: the study's equal start with "profile": "deploy".
+for f, how in (("../default.cobyla.json", "default config"), ("default.cobyla.e300.json", "default config, 300 per level")):
+    if os.path.exists(os.path.join(D, f)):
+        row("FL", "paired", how, f, 0.05)
 unconstrained = {}
 for name, ctl, rules, target in rows:
     if os.path.exists(os.path.join(D, name + ".cobyla.json")):
@@ -61,7 +65,17 @@ for name, ctl, rules, target in rows:
                 docs = [load("%s.front/%s.cobyla.eps%d.json" % (name, name, k)) for k in range(i + 1)]
                 row(ctl, rules, "epsilon chain", "%s.front/%s.cobyla.eps%d.json" % (name, name, i), target,
                     sum(x["evaluations"] for x in docs), sum(x["wall_time_s"] for x in docs))
+    # SM under effort <= 1.13x instead of 1.1x (the effort the tracking needs: section below).
+    ef = "effort/%s_effort113.json" % name
+    if ctl.startswith("SM") and os.path.exists(os.path.join(D, ef)):
+        row(ctl, rules, "one tune, **effort <= 1.13x** (not 1.1x)", ef, target)
 print("""
+"default config": `ehstune --method cobyla configs/default.json`, the README's first command: the
+study's FL preset from its *equal* sets with `"tuning": {"profile": "deploy"}` (the settings of
+this page in one key: free symmetry, the two limits, 8 replicas, 5 warm-started levels; 2000
+evaluations per level at most). With `--max-evals 300` (300 per level) it meets the target in
+under 10 s on 2 cores: `scripts/bench-deploy.sh build 300 3` prints the wall time and the ratio
+of each run (9.3–9.4 s, 0.0458 %, nothing else running; 250 per level: 8.0 s but 0.051 %).
 "one tune": `ehstune --method cobyla configs/deploy/<name>.json` (2000 evaluations at most); for
 FL + paired rules `ehstune --method cobyla configs/deploy/fl.json --max-evals 300`, whose config
 reaches the chattering limit through 5 warm-started levels from the uncompensated loop
@@ -72,8 +86,9 @@ from the one below (evaluations and time: the levels up to that one). For FL + p
 starting smooth and loosening the chattering limit step by step finds a far better compensator
 than one constrained search from the start set (0.05 % against 3.6 % of the heuristic MSE, the
 study table below), which stays in the basin of the start's switching pattern; for SM, whose
-searches all end on the effort limit, one search is better. Wall times: the 2-core machine
-shared with four other jobs (load 8). Fresh median against nominal: within 0.5 % for every
+searches all end on the effort limit, one search is better (and the effort limit is what
+keeps SM from its targets: next section). Wall times: the 2-core machine, as the run found it
+(`wall_time_s` of each file). Fresh median against nominal: within 0.5 % for every
 "one tune" row (the FL + paired deploy point's 16 fresh MSEs span 0.0003 %: not a lucky rounding
 path), 2.3 % for the FL chain point (its fresh min–max spans 10 %, stated beside it).
 """)
@@ -83,6 +98,30 @@ print("One COBYLA search without a chattering limit (effort limit kept; the fron
     "unconstrained headline (results below, 0.1–0.2 % of the heuristic MSE, no effort limit) paid 290–440 V/s "
     "of chattering (FL) and 173–309 V/s (SM) and 20–45 % more effort for it.")
 print("""
+
+## The effort the tracking needs (why SM misses its targets at +10 %)
+
+Both SM rows above end on the effort limit, 1.1 x the SM heuristic set's 10.37 V² = 11.41 V².
+The same SM deploy configs tuned under looser effort limits (`ehstune batch configs/deploy/effort.json`:
+F = 1.10 to 1.16 times the heuristic's, chattering <= its 54.86 V/s, 2000 evaluations at most), and
+the FL grid config under the SM limits in V² (chattering <= 54.86 V/s, 5 warm-started levels):
+""")
+if os.path.exists(os.path.join(D, "effort.md")):
+    print(open(os.path.join(D, "effort.md")).read())
+print("""The SM MSE falls by four orders of magnitude between 11.41 and 11.72 V², paired and grid alike,
+and the FL grid compensator under the same limits in V² falls from 4.9 % to 0.09 % between
+11.41 and 12.0 V² (% of the FL heuristic's MSE): about 11.7 V² (the FL heuristic set spends 11.69 V²) is the effort it takes to
+follow this trajectory against this plant (valve gain, dead-zone, supply fluctuation); the SM
+heuristic set spends 10.37 V² because it tracks less closely (1.62e-3 m²), so "+10 % of the
+SM heuristic's effort" is below what close tracking needs. Within +13 % (11.72 V²) both SM
+targets are met by a wide margin (paired 0.0003 % against 1 %, grid 0.0006 % against 0.001 %),
+at chattering far below the heuristic's. Within +10 % they are not reached by any search here
+(one search, the epsilon chain, the 26-row study, every start). A local search cannot prove
+that no point below 11.41 V² does better, but the steep fall of the MSE with the effort budget,
+the same for three controller and rule-base combinations, puts the limit in the specification
+rather than in the search. The 1.13x SM paired point's 16 fresh MSEs spread by 28 % (min–max
+beside it): small absolute numbers on a chaotic loop. (The row at 1.16 is worse than the one at 1.13: one local
+search per row, the chattering limit active there.)
 
 ## The study: which freedom the plant needs
 
@@ -99,10 +138,16 @@ heuristic start is the best; for SM, whose rows all end on the effort limit, the
 outputs-0 start. The min t-norm helps FL + paired (3.6 % against 8.4 % with product) and hurts
 SM. The deploy configs take the best row of each preset and rule base.
 
-The built-in defaults stay `symmetry: "odd"`, `replicas: 1` and no constraints: changing them
-would change what every existing config tunes to (tests pin the odd parameterization's 9 free
-values and the committed results' objectives). `configs/deploy/*.json` carry the chosen
-settings, so `ehstune --method cobyla configs/deploy/fl.json` gives the row above.
+These choices are one key, `"tuning": {"profile": "deploy"}` (README, `tuning.profile`): free
+symmetry, chattering <= the reference set's (the start's without a reference) and effort <= 1.1x,
+8 replicas for paired rules, 5 warm-started levels for FL + paired rules; every key can still be
+set beside it. The bundled `configs/default.json` uses it. The built-in profile stays `"study"`
+(odd symmetry, no limits, 1 replica): a resolved config leaves keys at their built-in values
+out, so changing them would change what every stored config and tuned result means, and the
+Ceres methods, which take no constraints, would fail on every config. An unconstrained tune
+whose result chatters over 1.1x the reference's says so on stderr and names the profile.
+`configs/deploy/*.json` spell the settings out, so `ehstune --method cobyla configs/deploy/fl.json`
+gives the row above.
 
 ## Fronts (epsilon-constraint)
 

@@ -22,7 +22,17 @@ for f in sys.argv[1:]:
     t, r = fr["tuned"], fr.get("reference")
     ratio = fr.get("tuned_ratio_to_reference")
     name = f.split("/")[-1].replace(".json", "")
-    start = "heuristic" if "heuristic" in name else ("outputs 0" if "zero" in name else "equal")
+    # The start set as the result stores it: outputs all 0 (the uncompensated loop), the
+    # reference's centres (the heuristic set; for grid rules the outputs differ), or the equal one.
+    sf, rf = d["start"].get("fuzzy", {}), (d.get("reference") or {}).get("fuzzy", {})
+    if sf and not any(sf["outputs"]):
+        start = "heuristic, outputs 0" if rf and sf["centers_e"] == rf["centers_e"] else "outputs 0"
+    elif sf and rf and sf["centers_e"] == rf["centers_e"] and sf["centers_de"] == rf["centers_de"]:
+        start = "heuristic"
+    elif sf:
+        start = "equal"
+    else:  # a result from before the start set was stored: its job name says
+        start = "heuristic" if "heuristic" in name else ("outputs 0" if "zero" in name else "equal")
     print("| %s | %s | %s | %s | %s | %s | %s–%s | %s | %s | %s | %s | %s | %s | %s | %d |" % (
         name, cfg["fuzzy"]["rules"], cfg["fuzzy"]["tnorm"], cfg["tuning"]["symmetry"], start,
         g(t["mse"]["median"]), g(t["mse"]["min"], 3), g(t["mse"]["max"], 3),

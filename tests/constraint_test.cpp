@@ -310,6 +310,25 @@ TEST_F(ConstraintCli, InfeasibleExitsOneWithOneLineAndACompleteJson) {
     EXPECT_TRUE(doc.contains(k)) << k;
 }
 
+TEST_F(ConstraintCli, AnUnconstrainedTuneThatChattersSaysHowToBoundIt) {
+  write("free.json", nlohmann::json::object());
+  const auto t = ehs_test::run_cli_line("--method cobyla free.json --out tuned.json --max-evals 60 --threads 2", dir_);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto doc = nlohmann::json::parse(ehs_test::slurp(dir_ / "tuned.json"));
+  const double tuned = doc["tuned"]["metrics"]["chattering"], ref = doc["reference"]["metrics"]["chattering"];
+  ASSERT_GT(tuned, 1.1 * ref);  // the unconstrained SM search raises chattering well above the heuristic's
+  EXPECT_NE(t.err.find("note: the tuned set chatters "), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("\"tuning\": {\"profile\": \"deploy\"} bounds chattering"), std::string::npos) << t.err;
+  // Under the deploy profile the same config stays within the reference's chattering: no note.
+  write("deploy.json", {{"profile", "deploy"}, {"replicas", 1}});
+  const auto d = ehs_test::run_cli_line("--method cobyla deploy.json --out d.json --max-evals 60 --threads 2", dir_);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_EQ(d.err.find("note: "), std::string::npos) << d.err;
+  const auto dd = nlohmann::json::parse(ehs_test::slurp(dir_ / "d.json"));
+  EXPECT_LE(dd["tuned"]["metrics"]["chattering"].get<double>(), dd["reference"]["metrics"]["chattering"].get<double>());
+  EXPECT_TRUE(dd["feasible"].get<bool>());
+}
+
 TEST_F(ConstraintCli, CeresRefusesAConstrainedConfigWithExitTwo) {
   write("c.json", {{"constraints", {{"chattering_max", 60}}}});
   const auto t = ehs_test::run_cli_line("--method ceres-lm c.json --out tuned.json --max-evals 20", dir_);

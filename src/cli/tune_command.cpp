@@ -92,6 +92,14 @@ int run_tune(const TuneArgs& a) {
   if (live) std::fprintf(stderr, "\r\033[K");
   ehs::write_file_atomic(out, doc.dump(2) + "\n");
   if (!a.quiet) std::fprintf(stderr, "%s -> %s\n", result.brief_report().c_str(), out.c_str());
+  // An unconstrained tune that buys its MSE with chattering: say how to bound it (issue 12).
+  if (!a.quiet && !c.tuning.chattering_max.set() && result.reference &&
+      result.tuned.metrics.chattering > 1.1 * result.reference->metrics.chattering)
+    std::fprintf(stderr,
+                 "note: the tuned set chatters %.3gx the reference set's (%.4g against %.4g V/s); "
+                 "\"tuning\": {\"profile\": \"deploy\"} bounds chattering and effort by the reference's (README, tuning.profile)\n",
+                 result.tuned.metrics.chattering / result.reference->metrics.chattering, result.tuned.metrics.chattering,
+                 result.reference->metrics.chattering);
   if (const int sig = g_signal.load()) return 128 + sig;
   if (!a.report.empty()) {
     ehs::write_dir_atomic(a.report, "--report", [&](const std::string& dir) { ehs::write_report({out}, dir); });

@@ -13,7 +13,9 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 for i in $(seq 1 "$R"); do
   s=$(date +%s.%N)
-  "$B/ehstune" --method cobyla configs/default.json --max-evals "$N" --threads 2 --out "$out/t.json" --quiet
+  rc=0  # exit 1 = no feasible point: still print the run's line
+  "$B/ehstune" --method cobyla configs/default.json --max-evals "$N" --threads 2 --out "$out/t.json" --quiet || rc=$?
+  [ "$rc" -le 1 ] || exit "$rc"
   e=$(date +%s.%N)
   python3 - "$out/t.json" "$s" "$e" <<'PY'
 import json, sys

@@ -4,7 +4,8 @@
 # compensators (configs/deploy/*.json, `ehstune --method cobyla`), their epsilon-constraint
 # fronts, the bundled default config's tune, the effort-limit sweep (configs/deploy/effort.json)
 # and results/deploy/README.md. Called by scripts/paper-results.sh; runs alone too.
-# Usage: scripts/deploy-results.sh [BUILD_DIR]   (about 15 minutes on the busy 2-core machine)
+# Usage: scripts/deploy-results.sh [BUILD_DIR]   (about 3 minutes on the 2-core machine with nothing else
+# running, 15 or more when it is busy)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build}

@@ -18,10 +18,11 @@ rows = [("fl", "FL", "paired", 0.05), ("fl_grid", "FL", "grid", 0.01), ("sm", "S
         ("sm_grid", "SM (sat)", "grid", 0.001)]
 print("""# Compensators an engineer would deploy
 
-Made by `scripts/deploy-results.sh`. Every row is tuned with COBYLA from `configs/deploy/<name>.json`
-(2 threads) **under two constraints**:
+Made by `scripts/deploy-results.sh`. Every row is tuned with COBYLA (2 threads) from
+`configs/deploy/<name>.json`, the "default config" rows from `configs/default.json` and the
+"effort <= 1.13x" rows by `configs/deploy/effort.json` (below), **under two constraints**:
 chattering at most the study's heuristic set's (paired rules, as in the study, on the same plant)
-and effort at most 1.1 times its (`tuning.constraints`: `"chattering_max": "reference"`,
+and effort at most 1.1 times its (1.13 times in the rows that say so) (`tuning.constraints`: `"chattering_max": "reference"`,
 `"effort_max": {"reference": 1.1}`). Free symmetry; the paired rows score each candidate by the
 median over 8 kv replicas (`tuning.replicas`), the grid rows on the nominal loop (not chaotic).
 **MSE is the median over 16 fresh kv perturbations** (|d| <= 1e-9, none used by the search;
@@ -108,7 +109,8 @@ the FL grid config under the SM limits in V² (chattering <= 54.86 V/s, 5 warm-s
 """)
 if os.path.exists(os.path.join(D, "effort.md")):
     print(open(os.path.join(D, "effort.md")).read())
-print("""The SM MSE falls by four orders of magnitude between 11.41 and 11.72 V², paired and grid alike,
+print("""The SM MSE falls by three to four orders of magnitude between 11.41 and 11.72 V² (paired: 2.65 % to
+0.0003 %, grid: 2 % to 0.0006 %),
 and the FL grid compensator under the same limits in V² falls from 4.9 % to 0.09 % between
 11.41 and 12.0 V² (% of the FL heuristic's MSE): about 11.7 V² (the FL heuristic set spends 11.69 V²) is the effort it takes to
 follow this trajectory against this plant (valve gain, dead-zone, supply fluctuation); the SM
@@ -120,8 +122,8 @@ at chattering far below the heuristic's. Within +10 % they are not reached by an
 that no point below 11.41 V² does better, but the steep fall of the MSE with the effort budget,
 the same for three controller and rule-base combinations, puts the limit in the specification
 rather than in the search. The 1.13x SM paired point's 16 fresh MSEs spread by 28 % (min–max
-beside it): small absolute numbers on a chaotic loop. (The row at 1.16 is worse than the one at 1.13: one local
-search per row, the chattering limit active there.)
+beside it): small absolute numbers on a chaotic loop. (The paired row at 1.16 is worse than the one at 1.13: one
+local search per row, the chattering limit active there.)
 
 ## The study: which freedom the plant needs
 

@@ -25,7 +25,8 @@ for f in sys.argv[1:]:
     # The start set as the result stores it: outputs all 0 (the uncompensated loop), the
     # reference's centres (the heuristic set; for grid rules the outputs differ), or the equal one.
     sf, rf = d["start"].get("fuzzy", {}), (d.get("reference") or {}).get("fuzzy", {})
-    if sf and not any(sf["outputs"]):
+    flat = [v for o in sf.get("outputs", []) for v in (o if isinstance(o, list) else [o])]
+    if sf and not any(flat):
         start = "heuristic, outputs 0" if rf and sf["centers_e"] == rf["centers_e"] else "outputs 0"
     elif sf and rf and sf["centers_e"] == rf["centers_e"] and sf["centers_de"] == rf["centers_de"]:
         start = "heuristic"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the committed tuning results under results/ and their tables in results/README.md.
-# Usage: scripts/paper-results.sh [BUILD_DIR]   (about 25 minutes on the 2-core machine, 15 of them deploy)
+# Usage: scripts/paper-results.sh [BUILD_DIR]   (4.5 minutes on the 2-core machine with nothing else running,
+# 2026-12-21; about 25 when it is busy)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build}
@@ -53,9 +54,13 @@ centre increments per input and 3 rule outputs), bounds 4× the equal start, sta
 equal spacing, `--max-evals 2000` (COBYLA and the Ceres methods stop earlier on their own
 tolerances), 2 threads. "heuristic" is the study's hand-spaced set with the same rule outputs,
 evaluated on the same plant. Wall times are for the 2-core machine and vary with its load.
-The last column is the spread of the tuned point's MSE under 8 perturbations of `kv` by up to
-1e-9 relative: a few % means the optimum sits in a chaotic region of the loop.
+"kv sensitivity" is the spread of the tuned point's MSE under 8 perturbations of `kv` by up to
+1e-9 relative: a few % means the optimum sits in a chaotic region of the loop. "MSE fresh median"
+is the figure to quote: the median (min–max) over 16 fresh perturbations that no search used.
 
+TXT
+  python3 scripts/precision_table.py "$E"
+  cat <<'TXT'
 ## Methods on the study's presets (paired rules)
 
 TXT

@@ -40,6 +40,9 @@ mkdir -p build-asan/Testing/Temporary
 # The three statistical identification tests repeat fits the other Identify tests already run
 # under the sanitizers (190 s, 43 s and about 125 s here, instead of 8 s, 2 s and 12 s); the
 # fitted-plant round trip (22 s under ASan) runs identify and tune as processes whose code the
-# other tests cover.
+# other tests cover. The two longest thread-count tests (the Ceres continuation's, 46 s, and
+# identify's, 41 s under ASan) repeat at 1 and 2 threads solves that the other Tune and Identify
+# tests run under the sanitizers at 2 threads; their point, identical numbers for any thread count,
+# is checked by the plain suite.
 ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E '^(OctaveFis[.]|Identify[.](StandardErrorsShrinkWithMoreData|EstimatesAreWithinThreeStandardErrorsOfTheTruth|RecoversTheTruthFromFarStarts)|IdentifyCli[.]TraceInFittedConfigOutThenTuneAndCheckOnTheTruePlant)' "$@"
+  -E '^(OctaveFis[.]|Identify[.](StandardErrorsShrinkWithMoreData|EstimatesAreWithinThreeStandardErrorsOfTheTruth|RecoversTheTruthFromFarStarts|ResultIsBitIdenticalForAnyThreadCount)|IdentifyCli[.]TraceInFittedConfigOutThenTuneAndCheckOnTheTruePlant|Tune[.]CeresContinuationIsThreadCountInvariant)' "$@"

@@ -218,18 +218,46 @@ TEST(TuningProfile, DeployExpandsToTheMeasuredSettingsPerConfig) {
   const ehs::Config no_ref = with("fl_equal.json", {{"profile", "deploy"}}, true);
   EXPECT_EQ(no_ref.tuning.chattering_max.basis, B::start);
   EXPECT_EQ(no_ref.tuning.effort_max.basis, B::start);
-  // Explicit keys win; a constraints object replaces the profile's limits ({} removes them, and
-  // the profile's continuation with them).
+  EXPECT_TRUE(fl.tuning.limits_from_profile);
+  EXPECT_TRUE(fl.tuning.replicas_from_profile);
+  // Explicit keys win; each limit given replaces the profile's and the others stay (so a batch's
+  // merge patch of one limit keeps the rest); false removes one, "constraints": false all, and the
+  // profile's continuation goes with the chattering limit.
   const ehs::Config own = with("fl_equal.json", {{"profile", "deploy"}, {"symmetry", "odd"}, {"replicas", 4},
                                                  {"constraints", {{"chattering_max", 100}}}});
   EXPECT_TRUE(own.tuning.odd);
   EXPECT_EQ(own.tuning.replicas, 4);
+  EXPECT_FALSE(own.tuning.replicas_from_profile);
   EXPECT_EQ(own.tuning.chattering_max.basis, B::value);
-  EXPECT_FALSE(own.tuning.effort_max.set());
+  EXPECT_EQ(own.tuning.effort_max.basis, B::reference);
+  EXPECT_EQ(own.tuning.effort_max.value, 1.1);
+  EXPECT_TRUE(own.tuning.limits_from_profile);
   EXPECT_EQ(own.tuning.continuation, 6);
-  const ehs::Config none = with("fl_equal.json", {{"profile", "deploy"}, {"constraints", nlohmann::json::object()}});
+  const ehs::Config keep = with("fl_equal.json", {{"profile", "deploy"}, {"constraints", nlohmann::json::object()}});
+  EXPECT_EQ(ehs::to_json(keep), ehs::to_json(fl));
+  const ehs::Config one = with("fl_equal.json", {{"profile", "deploy"}, {"constraints", {{"effort_max", false}}}});
+  EXPECT_TRUE(one.tuning.chattering_max.set());
+  EXPECT_FALSE(one.tuning.effort_max.set());
+  const ehs::Config none = with("fl_equal.json", {{"profile", "deploy"}, {"constraints", false}});
   EXPECT_FALSE(none.tuning.has_constraints());
+  EXPECT_FALSE(none.tuning.limits_from_profile);
   EXPECT_EQ(none.tuning.continuation, 0);
+  const ehs::Config mine = with("fl_equal.json", {{"profile", "deploy"},
+                                                  {"constraints", {{"chattering_max", 90}, {"effort_max", 12}}}});
+  EXPECT_FALSE(mine.tuning.limits_from_profile);
+  // Keys set to the study's values beside the profile: written as the study defaults are (left
+  // out), and read back to the same tuning and config hash.
+  for (const nlohmann::json& t : {nlohmann::json{{"profile", "deploy"}, {"replicas", 1}},
+                                  nlohmann::json{{"profile", "deploy"}, {"continuation", 0}},
+                                  nlohmann::json{{"profile", "deploy"}, {"constraints", false}},
+                                  nlohmann::json{{"profile", "deploy"}, {"symmetry", "odd"}}}) {
+    const ehs::Config x = with("fl_equal.json", t);
+    const nlohmann::json w = ehs::to_json(x);
+    EXPECT_EQ(ehs::to_json(ehs::parse_config(w, "x.json")), w) << t.dump();
+    EXPECT_EQ(ehs::config_hash(ehs::parse_config(w, "x.json")), ehs::config_hash(x)) << t.dump();
+  }
+  EXPECT_EQ(with("fl_equal.json", {{"profile", "deploy"}, {"replicas", 1}}).tuning.replicas, 1);
+  EXPECT_EQ(with("fl_equal.json", {{"profile", "deploy"}, {"continuation", 0}}).tuning.continuation, 0);
   // Written back expanded: the resolved config reads the same without the profile key.
   const nlohmann::json j = ehs::to_json(fl);
   EXPECT_FALSE(j["tuning"].contains("profile"));
@@ -251,15 +279,27 @@ TEST(TuningProfile, BadProfileAndCeresWithTheDeployProfileAreOneLineErrors) {
     EXPECT_NE(std::string(e.what()).find("c.json: /tuning/profile: is \"deplyo\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("did you mean \"deploy\""), std::string::npos) << e.what();
   }
-  j["tuning"] = {{"profile", "deploy"}};
-  try {
-    ehs::check_tunable(ehs::parse_config(j, "c.json"), "ceres-lm");
-    FAIL() << "no error";
-  } catch (const ehs::ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "c.json: /tuning/constraints: are not supported by ceres-lm (the \"deploy\" profile sets them) (expected no "
-              "constraints with a Ceres method; use cobyla, isres or another NLopt method, or \"profile\": \"study\")");
-  }
+  auto ceres_error = [&](const nlohmann::json& tuning) {
+    j["tuning"] = tuning;
+    try {
+      ehs::check_tunable(ehs::parse_config(j, "c.json"), "ceres-lm");
+    } catch (const ehs::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(ceres_error({{"profile", "deploy"}}),
+            "c.json: /tuning/constraints: are not supported by ceres-lm, and \"profile\": \"deploy\" sets them (expected "
+            "no constraints with a Ceres method; use cobyla, isres or another NLopt method, or \"constraints\": false)");
+  EXPECT_EQ(ceres_error({{"profile", "deploy"}, {"constraints", {{"chattering_max", 90}, {"effort_max", 12}}}}),
+            "c.json: /tuning/constraints: are not supported by ceres-lm (expected no constraints with a Ceres method; "
+            "use cobyla, isres or another NLopt method)");
+  EXPECT_EQ(ceres_error({{"profile", "deploy"}, {"constraints", false}}),
+            "c.json: /tuning/replicas: is 8 (the \"deploy\" profile's for paired rules), not supported by ceres-lm "
+            "(expected 1 with a Ceres method; use an NLopt method, or \"replicas\": 1)");
+  EXPECT_EQ(ceres_error({{"profile", "deploy"}, {"constraints", false}, {"replicas", 1}}), "no error");
+  EXPECT_NE(ceres_error({{"profile", "deploy"}, {"constraints", true}}).find("c.json: /tuning/constraints: is a boolean (expected an object of chattering_max, effort_max, max_abs_e_max, or false"),
+            std::string::npos);
 }
 
 // The bundled default config tunes with the deploy profile: what the README's first command runs.

@@ -106,8 +106,11 @@ TEST(TuneResult, StartSet) {
   ASSERT_TRUE(r.start_fuzzy("", &how));
   EXPECT_EQ(how, "the result's stored start set");
 
+  // A result as written before the start set was stored: the committed one without "start.fuzzy".
   const std::string old = src("results/paper/fl_equal.cobyla.json");
-  const ehs::TuneResult o = ehs::tune_result_from_json(ehs::read_json_file(old), old);
+  nlohmann::json od = ehs::read_json_file(old);
+  od["start"].erase("fuzzy");
+  const ehs::TuneResult o = ehs::tune_result_from_json(od, old);
   ASSERT_FALSE(o.start.fuzzy);
   const auto s = o.start_fuzzy(old, &how);
   ASSERT_TRUE(s);

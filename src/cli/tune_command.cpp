@@ -93,13 +93,14 @@ int run_tune(const TuneArgs& a) {
   ehs::write_file_atomic(out, doc.dump(2) + "\n");
   if (!a.quiet) std::fprintf(stderr, "%s -> %s\n", result.brief_report().c_str(), out.c_str());
   // An unconstrained tune that buys its MSE with chattering: say how to bound it (issue 12).
-  if (!a.quiet && !c.tuning.chattering_max.set() && result.reference &&
-      result.tuned.metrics.chattering > 1.1 * result.reference->metrics.chattering)
-    std::fprintf(stderr,
-                 "note: the tuned set chatters %.3gx the reference set's (%.4g against %.4g V/s); "
-                 "\"tuning\": {\"profile\": \"deploy\"} bounds chattering and effort by the reference's (README, tuning.profile)\n",
-                 result.tuned.metrics.chattering / result.reference->metrics.chattering, result.tuned.metrics.chattering,
-                 result.reference->metrics.chattering);
+  if (const double ref = result.reference ? result.reference->metrics.chattering : 0.0;
+      !a.quiet && !c.tuning.chattering_max.set() && ref > 0 && result.tuned.metrics.chattering > 1.1 * ref)
+    std::fprintf(stderr, "note: the tuned set chatters %.3gx the reference set's (%.4g against %.4g V/s); %s\n",
+                 result.tuned.metrics.chattering / ref, result.tuned.metrics.chattering, ref,
+                 c.tuning.profile == ehs::TuningProfile::deploy
+                     ? "\"tuning\": {\"constraints\": {\"chattering_max\": \"reference\"}} bounds it (README, tuning.constraints)"
+                     : "\"tuning\": {\"profile\": \"deploy\"} bounds chattering and effort by the reference's, with "
+                       "8 kv replicas per candidate for paired rules (README, tuning.profile)");
   if (const int sig = g_signal.load()) return 128 + sig;
   if (!a.report.empty()) {
     ehs::write_dir_atomic(a.report, "--report", [&](const std::string& dir) { ehs::write_report({out}, dir); });

@@ -100,6 +100,7 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   else r.accept("fuzzy");
   if (r.has_value("reference")) c.reference = parse_fuzzy(r.object("reference"), c.spec.controller.type);
   else r.accept("reference");
+  // (Without a fuzzy section nothing is tuned: check_tunable refuses it; "paired" is moot then.)
   c.tuning = parse_tuning(r.object("tuning"), {c.reference.has_value(), !c.fuzzy || c.fuzzy->rules == RuleBase::paired,
                                                c.spec.controller.type == ControllerType::fl});
   if (allow_scenarios && r.has_value("scenarios")) {

@@ -5,17 +5,22 @@
 
 namespace ehs {
 
-/// One limit of tuning.constraints: a number > 0, "reference", "start", or {"reference": F} /
-/// {"start": F} with a factor F > 0.
-static ConstraintLimit parse_limit(JsonReader& r, const std::string& key, const char* unit, bool has_reference) {
+/// One limit of tuning.constraints: a number > 0, "reference", "start", {"reference": F} /
+/// {"start": F} with a factor F > 0, or false (no limit); absent: `def` (the profile's).
+static ConstraintLimit parse_limit(JsonReader& r, const std::string& key, const char* unit, bool has_reference,
+                                   const ConstraintLimit& def) {
   ConstraintLimit l;
   if (!r.has_value(key)) {
     r.accept(key);
-    return l;
+    return def;
   }
   const std::string expected = std::string("expected a number > 0 in ") + unit +
-                               ", \"reference\", \"start\", or {\"reference\": F} / {\"start\": F} with F > 0";
+                               ", \"reference\", \"start\", {\"reference\": F} / {\"start\": F} with F > 0, or false";
   const nlohmann::json& v = r.raw(key);
+  if (v.is_boolean() && !v.get<bool>()) {
+    r.accept(key);
+    return l;
+  }
   auto basis_of = [&](const std::string& s, const std::string& at) {
     if (s == "reference") {
       if (!has_reference)
@@ -117,19 +122,36 @@ TuningSpec parse_tuning(JsonReader r, const TuningContext& cx) {
   t.w_chattering = r.number("w_chattering", 0.0, JsonReader::non_negative());
   t.w_effort = r.number("w_effort", 0.0, JsonReader::non_negative());
   t.divergence_penalty = r.number("divergence_penalty", 1.0, JsonReader::positive());
-  if (r.has_value("constraints")) {  // given: exactly these (so {} removes the profile's)
+  // Each limit given replaces the profile's, each one left out keeps it (so a batch's merge patch
+  // of one limit keeps the others); false removes one, "constraints": false all of them.
+  if (r.has_value("constraints") && r.raw("constraints").is_boolean() && !r.raw("constraints").get<bool>()) {
+    r.accept("constraints");
+    t.chattering_max = t.effort_max = t.max_abs_e_max = ConstraintLimit{};
+  } else if (r.has_value("constraints")) {
+    if (!r.raw("constraints").is_object())
+      r.fail("constraints", "is " + json_type_name(r.raw("constraints")) +
+                                " (expected an object of chattering_max, effort_max, max_abs_e_max, or false for none)");
     JsonReader k = r.object("constraints");
-    t.chattering_max = parse_limit(k, "chattering_max", "V/s", has_reference);
-    t.effort_max = parse_limit(k, "effort_max", "V^2", has_reference);
-    t.max_abs_e_max = parse_limit(k, "max_abs_e_max", "m", has_reference);
+    t.chattering_max = parse_limit(k, "chattering_max", "V/s", has_reference, d.chattering_max);
+    t.effort_max = parse_limit(k, "effort_max", "V^2", has_reference, d.effort_max);
+    t.max_abs_e_max = parse_limit(k, "max_abs_e_max", "m", has_reference, d.max_abs_e_max);
     k.finish();
   } else {
     r.accept("constraints");
+  }
+  {  // for the messages: is any limit in force the profile's, not the config's?
+    const nlohmann::json& given = r.raw("constraints");
+    auto kept = [&](const char* key, const ConstraintLimit& l) {
+      return l.set() && (given.is_null() || (given.is_object() && !given.contains(key)));
+    };
+    t.limits_from_profile = kept("chattering_max", d.chattering_max) || kept("effort_max", d.effort_max) ||
+                            kept("max_abs_e_max", d.max_abs_e_max);
   }
   {
     const std::uint64_t k = r.unsigned_integer("replicas", static_cast<std::uint64_t>(d.replicas));
     if (k < 1 || k > 64) r.fail("replicas", "is " + std::to_string(k) + " (expected an integer from 1 to 64)");
     t.replicas = static_cast<int>(k);
+    t.replicas_from_profile = t.replicas != 1 && !r.has_value("replicas");
   }
   {
     const std::uint64_t n = r.unsigned_integer("continuation", static_cast<std::uint64_t>(d.continuation));

@@ -190,15 +190,17 @@ void check_tunable(const Config& c, const std::string& method) {
   if (ceres && c.scenarios.aggregate != Aggregate::mean)
     throw ConfigError(c.file + ": /scenarios/aggregate: is \"" + name_of(c.scenarios.aggregate) + "\" (expected \"mean\" with " +
                       method + ": least squares minimizes the mean MSE)");
-  // With "profile": "deploy" the limits and replicas may come from the profile: say so.
-  const std::string by_profile = c.tuning.profile == TuningProfile::deploy ? " (the \"deploy\" profile sets them)" : "";
+  // With "profile": "deploy" the limits and replicas may be the profile's: say so, and how to drop them.
   if (ceres && c.tuning.has_constraints())
-    throw ConfigError(c.file + ": /tuning/constraints: are not supported by " + method + by_profile +
+    throw ConfigError(c.file + ": /tuning/constraints: are not supported by " + method +
+                      (c.tuning.limits_from_profile ? ", and \"profile\": \"deploy\" sets them" : std::string()) +
                       " (expected no constraints with a Ceres method; use cobyla, isres or another NLopt method" +
-                      (by_profile.empty() ? ")" : ", or \"profile\": \"study\")"));
+                      (c.tuning.limits_from_profile ? ", or \"constraints\": false" : "") + ")");
   if (ceres && c.tuning.replicas != 1)
-    throw ConfigError(c.file + ": /tuning/replicas: is " + std::to_string(c.tuning.replicas) + ", not supported by " +
-                      method + " (expected 1 with a Ceres method; use an NLopt method)");
+    throw ConfigError(c.file + ": /tuning/replicas: is " + std::to_string(c.tuning.replicas) +
+                      (c.tuning.replicas_from_profile ? " (the \"deploy\" profile's for paired rules)" : "") +
+                      ", not supported by " + method + " (expected 1 with a Ceres method; use an NLopt method" +
+                      (c.tuning.replicas_from_profile ? ", or \"replicas\": 1" : "") + ")");
   const Parameterization par(*c.fuzzy, c.tuning, c.file);  // bounds and gaps
   (void)par;
 }

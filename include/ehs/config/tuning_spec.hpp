@@ -29,6 +29,8 @@ struct ConstraintLimit {
 /// Tuning section (see README "tuning"). Parsed and validated with the rest of the config.
 struct TuningSpec {
   TuningProfile profile = TuningProfile::study;  ///< where the defaults came from (not written back)
+  bool limits_from_profile = false;    ///< a constraint limit is the profile's (for messages only)
+  bool replicas_from_profile = false;  ///< the replica count is the profile's (for messages only)
   bool free_centers_e = true, free_centers_de = true, free_outputs = true;
   bool odd = true;                 ///< symmetry "odd" (else "free")
   double max_center_e = 0;         ///< bound of the outermost e centre (0 = 4x the start's)

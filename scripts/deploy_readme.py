@@ -118,7 +118,9 @@ heuristic set spends 10.37 V² because it tracks less closely (1.62e-3 m²), so 
 SM heuristic's effort" is below what close tracking needs. Within +13 % (11.72 V²) both SM
 targets are met by a wide margin (paired 0.0003 % against 1 %, grid 0.0006 % against 0.001 %),
 at chattering far below the heuristic's. Within +10 % they are not reached by any search here
-(one search, the epsilon chain, the 26-row study, every start). A local search cannot prove
+(one search, the epsilon chain, the 26-row study, every start; for SM grid also
+`ehstune --method cobyla --starts 8 configs/deploy/sm_grid.json`: 2.00 % after 12767 evaluations,
+and `--method isres --max-evals 20000`: 6.5 %). A search cannot prove
 that no point below 11.41 V² does better, but the steep fall of the MSE with the effort budget,
 the same for three controller and rule-base combinations, puts the limit in the specification
 rather than in the search. The 1.13x SM paired point's 16 fresh MSEs spread by 28 % (min–max

@@ -32,7 +32,7 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # (Testing/Temporary/CTestCostData.txt), which a fresh build dir lacks, and then runs the tests
 # in file order, so the two one-minute lane tests near the end of the list ran last, one per
 # core, for a minute of tail. scripts/asan-test-costs.txt is that file from a clean-clone run
-# (2026-12-21, ctest's own format; a test it lacks counts as cost 0 and runs last). Refresh it
+# (2026-12-21 evening, ctest's own format; a test it lacks counts as cost 0 and runs last). Refresh it
 # by copying build-asan/Testing/Temporary/CTestCostData.txt after a run.
 mkdir -p build-asan/Testing/Temporary
 [ -f build-asan/Testing/Temporary/CTestCostData.txt ] || cp scripts/asan-test-costs.txt build-asan/Testing/Temporary/CTestCostData.txt

@@ -369,6 +369,38 @@ TEST_F(ConstraintCli, AnUnconstrainedTuneThatChattersSaysHowToBoundIt) {
   EXPECT_TRUE(dd["feasible"].get<bool>());
 }
 
+// The README's first command on the bundled config (deploy profile: FL + paired rules, 8
+// replicas, 5 levels), on a small budget: feasible, the expanded keys in the tuned JSON's
+// config (not the profile), and the result replays to what it reports.
+TEST_F(ConstraintCli, TheBundledDefaultConfigTunesFeasiblyAndReplays) {
+  fs::copy_file(std::string(EHS_SOURCE_DIR) + "/configs/default.json", dir_ / "default.json");
+  const auto t = ehs_test::run_cli_line("--method cobyla default.json --out d.json --max-evals 8 --threads 2", dir_);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_EQ(t.err.find("note: "), std::string::npos) << t.err;
+  const auto d = nlohmann::json::parse(ehs_test::slurp(dir_ / "d.json"));
+  EXPECT_TRUE(d["feasible"].get<bool>());
+  const auto& tuning = d["config"]["tuning"];
+  EXPECT_FALSE(tuning.contains("profile"));
+  EXPECT_EQ(tuning["symmetry"], "free");
+  EXPECT_EQ(tuning["replicas"], 8);
+  EXPECT_EQ(tuning["continuation"], 6);
+  EXPECT_EQ(tuning["constraints"]["chattering_max"], "reference");
+  EXPECT_EQ(d["continuation"]["steps"].size(), 5u);
+  EXPECT_LE(d["tuned"]["metrics"]["chattering"].get<double>(), d["reference"]["metrics"]["chattering"].get<double>());
+  // 8 evaluations a level leave the chain at the uncompensated loop (0.112 m²), above the start
+  // set (0.0139 m², within the limits): the last level is searched again from the start set and
+  // that result returned, so the chain is never worse than a feasible start.
+  EXPECT_LT(d["tuned"]["metrics"]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>());
+  ASSERT_TRUE(d["continuation"].contains("from_start"));
+  EXPECT_TRUE(d["continuation"]["from_start"]["returned"].get<bool>());
+  EXPECT_EQ(d["continuation"]["from_start"]["mse"], d["tuned"]["metrics"]["mse"]);
+  EXPECT_GT(d["continuation"]["steps"][4]["mse"].get<double>(), d["start"]["metrics"]["mse"].get<double>());
+  EXPECT_EQ(ehs::to_json(ehs::tune_result_from_json(d, "d.json")), d);  // "from_start" reads back
+  const auto s = ehs_test::run_cli_line("simulate d.json", dir_);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(nlohmann::json::parse(s.out)["mse"], d["tuned"]["metrics"]["mse"]);
+}
+
 TEST_F(ConstraintCli, CeresRefusesAConstrainedConfigWithExitTwo) {
   write("c.json", {{"constraints", {{"chattering_max", 60}}}});
   const auto t = ehs_test::run_cli_line("--method ceres-lm c.json --out tuned.json --max-evals 20", dir_);

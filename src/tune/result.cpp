@@ -183,6 +183,11 @@ json to_json(const TuneResult& r) {
                        {"feasible", st.feasible}, {"evaluations", st.evaluations}});
     doc["continuation"] = {{"levels", c->levels}, {"uncompensated_chattering", c->uncompensated_chattering},
                            {"steps", steps}};
+    if (const auto& f = c->from_start)
+      doc["continuation"]["from_start"] = {{"level", f->level},         {"mse", finite_or_null(f->mse)},
+                                           {"chattering", finite_or_null(f->chattering)},
+                                           {"feasible", f->feasible},   {"evaluations", f->evaluations},
+                                           {"returned", c->from_start_returned}};
   }
   if (const auto& c = r.ceres_continuation) {
     json steps = json::array();
@@ -280,12 +285,18 @@ TuneResult tune_result_from_json(const json& j, const std::string& file) {
                    s.num("mse_max"),   s.num("mse_nominal"),             s.num("relative_spread")};
   if (d.has("continuation")) {
     const Reader c = d.at("continuation");
-    ContinuationSummary cs{c.integer<int>("levels"), c.num("uncompensated_chattering"), {}};
+    ContinuationSummary cs{c.integer<int>("levels"), c.num("uncompensated_chattering"), {}, std::nullopt, false};
     const Reader st = c.at("steps");
     for (std::size_t i = 0; i < st.size(); ++i) {
       const Reader x = st.at(i);
       cs.steps.push_back({x.num("level"), x.num("mse"), x.num("chattering"), x.boolean("feasible"),
                           x.integer<long>("evaluations")});
+    }
+    if (c.has("from_start")) {
+      const Reader x = c.at("from_start");
+      cs.from_start = ContinuationStep{x.num("level"), x.num("mse"), x.num("chattering"), x.boolean("feasible"),
+                                       x.integer<long>("evaluations")};
+      cs.from_start_returned = x.boolean("returned");
     }
     r.continuation = cs;
   }

@@ -248,7 +248,7 @@ TuneResult tune_continuation(const Config& c, const TuneOptions& o) {
   FuzzySpec from = *c.fuzzy;
   std::fill(from.outputs.begin(), from.outputs.end(), 0.0);
   const int n = c.tuning.continuation;
-  ContinuationSummary cont{n, c0, {}};
+  ContinuationSummary cont{n, c0, {}, std::nullopt, false};
   long evals = 0;
   TuneResult r;
   for (int i = 1; i < n; ++i) {
@@ -263,6 +263,19 @@ TuneResult tune_continuation(const Config& c, const TuneOptions& o) {
                           r.feasible(), r.evaluations});
     if (!r.complete) break;
     if (r.feasible()) from = *parse_config(r.config, c.file).fuzzy;
+  }
+  // Never worse than a start set that satisfies the limits: when the chain ended above it (a small
+  // budget), the last level is searched again from the start set and the better result returned.
+  const bool start_holds = r.constraints && std::all_of(r.constraints->items.begin(), r.constraints->items.end(),
+                                                        [](const ConstraintItem& k) { return k.start.holds; });
+  if (r.complete && start_holds && (!r.feasible() || r.start.objective < r.tuned.objective)) {
+    TuneOptions oi = o;
+    oi.warm_start = *c.fuzzy;
+    TuneResult s = tune(base, oi);
+    evals += s.evaluations;
+    cont.from_start = ContinuationStep{limit, s.tuned.metrics.mse, s.tuned.metrics.chattering, s.feasible(), s.evaluations};
+    cont.from_start_returned = s.feasible() && (!r.feasible() || s.tuned.objective < r.tuned.objective);
+    if (cont.from_start_returned) r = std::move(s);
   }
   r.config["tuning"]["continuation"] = n;  // the config as given
   r.config_hash = config_hash(c);

@@ -117,6 +117,11 @@ struct ContinuationSummary {
   int levels = 0;
   double uncompensated_chattering = 0;
   std::vector<ContinuationStep> steps;
+  /// When the chain ended above the start set and the start set satisfies the limits (a small
+  /// budget): the last level searched again from the start set; `from_start_returned` = that
+  /// search's point is the result (it was better), so a chain is never worse than a feasible start.
+  std::optional<ContinuationStep> from_start;
+  bool from_start_returned = false;
 };
 
 /// tuning.ceres_continuation as run: the stages of the best start (horizon, full-horizon

@@ -76,7 +76,7 @@ study's FL preset from its *equal* sets with `"tuning": {"profile": "deploy"}` (
 this page in one key: free symmetry, the two limits, 8 replicas, 5 warm-started levels; 2000
 evaluations per level at most). With `--max-evals 300` (300 per level) it meets the target in
 under 10 s on 2 cores: `scripts/bench-deploy.sh build 300 3` prints the wall time and the ratio
-of each run (9.3–9.4 s, 0.0458 %, nothing else running; 250 per level: 8.0 s but 0.051 %).
+of each run (9.3–9.7 s in five runs, 0.0458 %, nothing else running: a thin margin; 250 per level: 8.0 s but 0.051 %).
 "one tune": `ehstune --method cobyla configs/deploy/<name>.json` (2000 evaluations at most); for
 FL + paired rules `ehstune --method cobyla configs/deploy/fl.json --max-evals 300`, whose config
 reaches the chattering limit through 5 warm-started levels from the uncompensated loop

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -34,6 +35,16 @@ ehs::Config sm_with(const nlohmann::json& tuning) {
   nlohmann::json j = ehs::read_json_file(paper("sm_sat_equal.json"));
   j["tuning"] = tuning;
   return ehs::parse_config(j, "sm_constrained.json");
+}
+
+/// The ConfigError message of `f()`, or "no error".
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ehs::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 double simulated_chattering(const ehs::Config& c, const ehs::FuzzySpec& f) {
@@ -141,12 +152,7 @@ TEST(Constraints, BadLimitsAreOneLineErrors) {
     nlohmann::json j = ehs::read_json_file(paper("sm_sat_equal.json"));
     if (!with_reference) j.erase("reference");
     j["tuning"] = tuning;
-    try {
-      ehs::parse_config(j, "c.json");
-    } catch (const ehs::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return error_of([&] { ehs::parse_config(j, "c.json"); });
   };
   EXPECT_NE(msg({{"constraints", {{"chattering_max", "heuristic"}}}})
                 .find("c.json: /tuning/constraints/chattering_max: is \"heuristic\" (expected a number > 0 in V/s"),
@@ -272,21 +278,12 @@ TEST(TuningProfile, DeployExpandsToTheMeasuredSettingsPerConfig) {
 TEST(TuningProfile, BadProfileAndCeresWithTheDeployProfileAreOneLineErrors) {
   nlohmann::json j = ehs::read_json_file(paper("fl_equal.json"));
   j["tuning"] = {{"profile", "deplyo"}};
-  try {
-    ehs::parse_config(j, "c.json");
-    FAIL() << "no error";
-  } catch (const ehs::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("c.json: /tuning/profile: is \"deplyo\""), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("did you mean \"deploy\""), std::string::npos) << e.what();
-  }
+  const std::string bad = error_of([&] { ehs::parse_config(j, "c.json"); });
+  EXPECT_NE(bad.find("c.json: /tuning/profile: is \"deplyo\""), std::string::npos) << bad;
+  EXPECT_NE(bad.find("did you mean \"deploy\""), std::string::npos) << bad;
   auto ceres_error = [&](const nlohmann::json& tuning) {
     j["tuning"] = tuning;
-    try {
-      ehs::check_tunable(ehs::parse_config(j, "c.json"), "ceres-lm");
-    } catch (const ehs::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return error_of([&] { ehs::check_tunable(ehs::parse_config(j, "c.json"), "ceres-lm"); });
   };
   EXPECT_EQ(ceres_error({{"profile", "deploy"}}),
             "c.json: /tuning/constraints: are not supported by ceres-lm, and \"profile\": \"deploy\" sets them (expected "

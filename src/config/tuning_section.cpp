@@ -136,16 +136,12 @@ TuningSpec parse_tuning(JsonReader r, const TuningContext& cx) {
     t.effort_max = parse_limit(k, "effort_max", "V^2", has_reference, d.effort_max);
     t.max_abs_e_max = parse_limit(k, "max_abs_e_max", "m", has_reference, d.max_abs_e_max);
     k.finish();
+    t.limits_from_profile = (d.chattering_max.set() && !k.has_value("chattering_max")) ||
+                            (d.effort_max.set() && !k.has_value("effort_max")) ||
+                            (d.max_abs_e_max.set() && !k.has_value("max_abs_e_max"));
   } else {
     r.accept("constraints");
-  }
-  {  // for the messages: is any limit in force the profile's, not the config's?
-    const nlohmann::json& given = r.raw("constraints");
-    auto kept = [&](const char* key, const ConstraintLimit& l) {
-      return l.set() && (given.is_null() || (given.is_object() && !given.contains(key)));
-    };
-    t.limits_from_profile = kept("chattering_max", d.chattering_max) || kept("effort_max", d.effort_max) ||
-                            kept("max_abs_e_max", d.max_abs_e_max);
+    t.limits_from_profile = d.has_constraints();
   }
   {
     const std::uint64_t k = r.unsigned_integer("replicas", static_cast<std::uint64_t>(d.replicas));

@@ -54,6 +54,11 @@ json at_json(const ConstraintAt& a) {
   return {{"value", finite_or_null(a.value)}, {"margin", finite_or_null(a.margin)}, {"holds", a.holds}};
 }
 
+json step_json(const ContinuationStep& st) {
+  return {{"level", st.level}, {"mse", finite_or_null(st.mse)}, {"chattering", finite_or_null(st.chattering)},
+          {"feasible", st.feasible}, {"evaluations", st.evaluations}};
+}
+
 // --- reading: every member checked, a wrong document is a ConfigError naming the JSON path ---
 
 using Reader = DocumentReader;
@@ -88,6 +93,10 @@ PerturbedPoint read_perturbed(const Reader& r) {
 }
 
 ConstraintAt read_at(const Reader& r) { return {r.num("value"), r.num("margin"), r.boolean("holds")}; }
+
+ContinuationStep read_step(const Reader& x) {
+  return {x.num("level"), x.num("mse"), x.num("chattering"), x.boolean("feasible"), x.integer<long>("evaluations")};
+}
 
 ReplicaAggregate read_aggregate(const Reader& r, const char* k) {
   const std::string s = r.str(k);
@@ -178,16 +187,14 @@ json to_json(const TuneResult& r) {
                         {"relative_spread", s.relative_spread}};
   if (const auto& c = r.continuation) {
     json steps = json::array();
-    for (const auto& st : c->steps)
-      steps.push_back({{"level", st.level}, {"mse", finite_or_null(st.mse)}, {"chattering", finite_or_null(st.chattering)},
-                       {"feasible", st.feasible}, {"evaluations", st.evaluations}});
+    for (const auto& st : c->steps) steps.push_back(step_json(st));
     doc["continuation"] = {{"levels", c->levels}, {"uncompensated_chattering", c->uncompensated_chattering},
                            {"steps", steps}};
-    if (const auto& f = c->from_start)
-      doc["continuation"]["from_start"] = {{"level", f->level},         {"mse", finite_or_null(f->mse)},
-                                           {"chattering", finite_or_null(f->chattering)},
-                                           {"feasible", f->feasible},   {"evaluations", f->evaluations},
-                                           {"returned", c->from_start_returned}};
+    if (const auto& f = c->from_start) {
+      json fs = step_json(*f);
+      fs["returned"] = c->from_start_returned;
+      doc["continuation"]["from_start"] = fs;
+    }
   }
   if (const auto& c = r.ceres_continuation) {
     json steps = json::array();
@@ -285,18 +292,14 @@ TuneResult tune_result_from_json(const json& j, const std::string& file) {
                    s.num("mse_max"),   s.num("mse_nominal"),             s.num("relative_spread")};
   if (d.has("continuation")) {
     const Reader c = d.at("continuation");
-    ContinuationSummary cs{c.integer<int>("levels"), c.num("uncompensated_chattering"), {}, std::nullopt, false};
+    ContinuationSummary cs;
+    cs.levels = c.integer<int>("levels");
+    cs.uncompensated_chattering = c.num("uncompensated_chattering");
     const Reader st = c.at("steps");
-    for (std::size_t i = 0; i < st.size(); ++i) {
-      const Reader x = st.at(i);
-      cs.steps.push_back({x.num("level"), x.num("mse"), x.num("chattering"), x.boolean("feasible"),
-                          x.integer<long>("evaluations")});
-    }
+    for (std::size_t i = 0; i < st.size(); ++i) cs.steps.push_back(read_step(st.at(i)));
     if (c.has("from_start")) {
-      const Reader x = c.at("from_start");
-      cs.from_start = ContinuationStep{x.num("level"), x.num("mse"), x.num("chattering"), x.boolean("feasible"),
-                                       x.integer<long>("evaluations")};
-      cs.from_start_returned = x.boolean("returned");
+      cs.from_start = read_step(c.at("from_start"));
+      cs.from_start_returned = c.at("from_start").boolean("returned");
     }
     r.continuation = cs;
   }

@@ -248,19 +248,25 @@ TuneResult tune_continuation(const Config& c, const TuneOptions& o) {
   FuzzySpec from = *c.fuzzy;
   std::fill(from.outputs.begin(), from.outputs.end(), 0.0);
   const int n = c.tuning.continuation;
-  ContinuationSummary cont{n, c0, {}, std::nullopt, false};
+  ContinuationSummary cont;
+  cont.levels = n;
+  cont.uncompensated_chattering = c0;
+  // One search of the chain, as the tuned JSON lists it.
+  auto step_of = [](double level, const TuneResult& t) {
+    return ContinuationStep{level, t.tuned.metrics.mse, t.tuned.metrics.chattering, t.feasible(), t.evaluations};
+  };
   long evals = 0;
   TuneResult r;
   for (int i = 1; i < n; ++i) {
     const bool last = i == n - 1;
-    Config ci = base;
-    if (!last) ci.tuning.chattering_max = {ConstraintLimit::Basis::value, c0 + (limit - c0) * i / (n - 1)};
+    const double level = last ? limit : c0 + (limit - c0) * i / (n - 1);
+    Config ci = base;  // the last level keeps the config's own limit (its basis, as the JSON reports it)
+    if (!last) ci.tuning.chattering_max = {ConstraintLimit::Basis::value, level};
     TuneOptions oi = o;
     oi.warm_start = from;
     r = tune(ci, oi);
     evals += r.evaluations;
-    cont.steps.push_back({last ? limit : c0 + (limit - c0) * i / (n - 1), r.tuned.metrics.mse, r.tuned.metrics.chattering,
-                          r.feasible(), r.evaluations});
+    cont.steps.push_back(step_of(level, r));
     if (!r.complete) break;
     if (r.feasible()) from = *parse_config(r.config, c.file).fuzzy;
   }
@@ -273,7 +279,7 @@ TuneResult tune_continuation(const Config& c, const TuneOptions& o) {
     oi.warm_start = *c.fuzzy;
     TuneResult s = tune(base, oi);
     evals += s.evaluations;
-    cont.from_start = ContinuationStep{limit, s.tuned.metrics.mse, s.tuned.metrics.chattering, s.feasible(), s.evaluations};
+    cont.from_start = step_of(limit, s);
     cont.from_start_returned = s.feasible() && (!r.feasible() || s.tuned.objective < r.tuned.objective);
     if (cont.from_start_returned) r = std::move(s);
   }

@@ -66,7 +66,6 @@ inline const char* name_of(TNorm t) { return name_in(kTNormNames, t); }
 inline const char* name_of(Precision p) { return name_in(kPrecisionNames, p); }
 inline const char* name_of(FluctuationProfile p) { return name_in(kFluctuationProfileNames, p); }
 inline const char* name_of(ReplicaAggregate a) { return name_in(kReplicaAggregateNames, a); }
-inline const char* name_of(TuningProfile p) { return name_in(kTuningProfileNames, p); }
 inline const char* name_of(Aggregate a) { return name_in(kAggregateNames, a); }
 
 }  // namespace ehs

@@ -51,6 +51,7 @@ add_library(ehs
   src/config/tuning_section.cpp
   src/config/presets.cpp
   src/config/scenarios.cpp
+  src/config/config_reference.cpp
   src/fuzzy/precision.cpp
   src/sim/simulator.cpp
   src/sim/lanes.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages ehstune builds, tests and reports with (idempotent).
 # `--main`: only what building ehstune and running it (with its report) needs, not the test,
-# benchmark, report-check and MPI packages (the README's first command).
+# benchmark, report-check, documentation and MPI packages (the README's first command).
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config
       libeigen3-dev nlohmann-json3-dev libnlopt-cxx-dev libnlopt-dev libceres-dev libgoogle-glog-dev
@@ -11,6 +11,7 @@ if [ "${1:-}" != "--main" ]; then
          fuzzylite                            # the CLI the FLL export is tested with
          octave octave-fuzzy-logic-toolkit    # readfis + evalfis of the .fis export (tests)
          chromium                     # scripts/check-report.sh: the report page in headless Chromium
+         mkdocs                       # the documentation site: mkdocs build --strict (.ci/run)
          libopenmpi-dev openmpi-bin)  # MPI: only for the optional -DEHS_WITH_MPI=ON build and its test
 fi
 missing=()

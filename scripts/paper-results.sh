@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Regenerates the committed tuning results under results/ and their tables in results/README.md.
-# Usage: scripts/paper-results.sh [BUILD_DIR]   (4.5 minutes on the 2-core machine with nothing else running,
-# 2026-12-21; about 25 when it is busy)
+# Regenerates the committed tuning results under results/ and their tables in results/README.md,
+# and the report of them in results/report/ (generated, not committed: .gitignore).
+# Usage: scripts/paper-results.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build}
@@ -105,7 +105,8 @@ PY
 mv results/README.md.tmp results/README.md
 echo "wrote results/README.md"
 
-# E. The report for the paper presets (Table 1 side by side, the study's figures, MFs, convergence).
+# E. The report for the paper presets (Table 1 side by side, the study's figures, MFs, convergence);
+#    not committed (docs/reports.md shows the command).
 rm -rf results/report
 "$E" report $out/fl_equal.{cobyla,direct-l,ceres-lm}.json $out/sm_sat_equal.{cobyla,direct-l,ceres-lm}.json \
      configs/paper/sm_sign.json configs/paper/sm_sat.json --out results/report

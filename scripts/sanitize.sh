@@ -30,12 +30,15 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stac
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # Longest tests first: ctest orders a parallel run by the durations of earlier runs
 # (Testing/Temporary/CTestCostData.txt), which a fresh build dir lacks, and then runs the tests
-# in file order, so the two one-minute lane tests near the end of the list ran last, one per
-# core, for a minute of tail. scripts/asan-test-costs.txt is that file from a clean-clone run
-# (2026-12-21 evening, ctest's own format; a test it lacks counts as cost 0 and runs last). Refresh it
-# by copying build-asan/Testing/Temporary/CTestCostData.txt after a run.
+# in file order, so the one-minute lane tests near the end of the list ran last, one per core,
+# for a minute of tail. The plain build's last ctest run (build/, which .ci/run runs first) has
+# the same ordering of long and short tests, so its cost file seeds this one; a test it lacks
+# counts as cost 0 and runs last. EHS_COST_SOURCE names another build dir.
+cost_src="${EHS_COST_SOURCE:-build}/Testing/Temporary/CTestCostData.txt"
 mkdir -p build-asan/Testing/Temporary
-[ -f build-asan/Testing/Temporary/CTestCostData.txt ] || cp scripts/asan-test-costs.txt build-asan/Testing/Temporary/CTestCostData.txt
+if [ ! -f build-asan/Testing/Temporary/CTestCostData.txt ] && [ -f "$cost_src" ]; then
+  cp "$cost_src" build-asan/Testing/Temporary/CTestCostData.txt
+fi
 # OctaveFis runs an external program (Octave) for ~2 CPU minutes; the sanitizers add nothing there.
 # The three statistical identification tests repeat fits the other Identify tests already run
 # under the sanitizers (190 s, 43 s and about 125 s here, instead of 8 s, 2 s and 12 s); the

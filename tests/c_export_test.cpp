@@ -19,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ehs_test::run_cli;
-using ehs_test::in_ci;
 using ehs_test::run_program;
 
 /// A replay program: "comp" reads "e de" lines and prints d; "step" reads a trace CSV and prints,
@@ -91,16 +90,13 @@ class CExport : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
   const std::string cc = ehs_test::find_in_path("cc");
-  if (cc.empty()) {
-    if (in_ci()) FAIL() << "no C compiler (cc) in PATH, and CI is set";
-    GTEST_SKIP() << "no C compiler (cc) in PATH";
-  }
+  EHS_REQUIRE_CLIENT(!cc.empty(), "a C compiler (cc)");
   // "RESULT[+sign][+min][+gains][+table]": a committed tuned result, or its config changed to
   // reach the other branches of the generated code (sgn switching, min t-norm, explicit FL gains,
   // a grid table of its own, an offset reference).
   const std::string param = GetParam();
   const std::string stem = param.substr(0, param.find('+'));
-  std::string result = std::string(EHS_SOURCE_DIR) + "/results/paper/" + stem + ".json";
+  std::string result = std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/" + stem + ".json";
   ehs_test::TempDir tmp("ehs_c_export");
   const fs::path work = tmp.subdir("work");
   if (stem != param) {
@@ -209,7 +205,7 @@ TEST_P(CExport, CompilesStrictlyAndReplaysBitForBit) {
 TEST(CExportCli, NeedsAFolderAndAFuzzySection) {
   ehs_test::TempDir tmp("ehs_c_export_cli");
   const fs::path work = tmp.subdir("work");
-  const std::string result = std::string(EHS_SOURCE_DIR) + "/results/paper/fl_equal.cobyla.json";
+  const std::string result = std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/fl_equal.cobyla.json";
   const ehs_test::Cli a = run_cli({"export", result, "--format", "c"}, work);
   EXPECT_EQ(a.exit_code, 2);
   EXPECT_EQ(a.err, "ehstune: error: --out: the C export writes two files (expected --out FOLDER)\n");

@@ -241,6 +241,18 @@ inline bool in_ci() {
   return ci && *ci && std::string(ci) != "false" && std::string(ci) != "0";
 }
 
+/// In a test body: when `found` is false, the client program `what` is missing; outside CI the
+/// test is skipped with the reason, under CI it fails, so that a broken install step cannot pass
+/// as a skipped test (docs/testing.md). Every test that runs a client (cc, octave, fuzzylite,
+/// mpirun) checks it this way.
+#define EHS_REQUIRE_CLIENT(found, what)                                                               \
+  do {                                                                                                \
+    if (!(found)) {                                                                                   \
+      if (::ehs_test::in_ci()) FAIL() << (what) << " is not installed (scripts/install-deps.sh), and CI is set"; \
+      GTEST_SKIP() << (what) << " is not installed (scripts/install-deps.sh installs it)";            \
+    }                                                                                                 \
+  } while (0)
+
 /// The strict C flags every generated C file is compiled with in the tests.
 inline const std::vector<std::string> kCFlags = {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic",
                                                  "-ffp-contract=off", "-O2"};

@@ -19,7 +19,6 @@
 namespace {
 
 using ehs::FuzzySpec;
-using ehs_test::in_ci;
 using ehs::RuleBase;
 using ehs::TNorm;
 namespace fs = std::filesystem;
@@ -34,7 +33,7 @@ struct Case {
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const char* r : {"fl_equal.cobyla", "fl_equal_grid.cobyla", "sm_sat_equal.cobyla", "sm_sat_equal_grid.cobyla"}) {
-    const FuzzySpec f = ehs::load_fuzzy_for_export(std::string(EHS_SOURCE_DIR) + "/results/paper/" + r + ".json");
+    const FuzzySpec f = ehs::load_fuzzy_for_export(std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/" + r + ".json");
     for (TNorm t : {TNorm::product, TNorm::min}) {
       FuzzySpec g = f;
       g.tnorm = t;
@@ -121,15 +120,7 @@ std::vector<double> read_values(const fs::path& file) {
 }
 
 /// The tool, or a skip outside CI (under CI a missing tool is a failure).
-#define REQUIRE_TOOL(path, what)                                                                  \
-  do {                                                                                            \
-    if ((path).empty()) {                                                                         \
-      if (in_ci()) {                                                                              \
-        FAIL() << what << " is not installed (scripts/install-deps.sh), and CI is set";           \
-      }                                                                                           \
-      GTEST_SKIP() << what << " is not installed (scripts/install-deps.sh installs it)";          \
-    }                                                                                             \
-  } while (0)
+#define REQUIRE_TOOL(path, what) EHS_REQUIRE_CLIENT(!(path).empty(), what)
 
 void write_points(const fs::path& file, const Points& p, double se = 1, double sd = 1, bool header = false) {
   std::string s = header ? "e de\n" : "";
@@ -175,8 +166,8 @@ TEST(OctaveFis, ReadfisAndEvalfisMatchTheCompensator) {
   }
   for (auto& r : run) {
     const ehs_test::Cli c = r.get();
-    if (c.err.find("package fuzzy-logic-toolkit is not installed") != std::string::npos && !in_ci())
-      GTEST_SKIP() << "octave-fuzzy-logic-toolkit is not installed (scripts/install-deps.sh installs it)";
+    EHS_REQUIRE_CLIENT(c.err.find("package fuzzy-logic-toolkit is not installed") == std::string::npos,
+                       "octave-fuzzy-logic-toolkit");
     ASSERT_EQ(c.exit_code, 0) << c.err;
   }
   for (std::size_t i = 0; i < cs.size(); ++i) {

@@ -97,7 +97,7 @@ TEST_F(Documents, BatchSummaryRoundTripsByteForByte) {
 
 TEST_F(Documents, CommittedBatchSummariesRoundTrip) {
   int n = 0;
-  for (const char* f : {"results/deploy/study/summary.json", "results/deploy/study_zero/summary.json"}) {
+  for (const char* f : {"tests/data/results/deploy/study/summary.json", "tests/data/results/deploy/study_zero/summary.json"}) {
     const std::string text = slurp(kSource / f);
     const ehs::BatchSummary s = ehs::batch_summary_from_json(json::parse(text), f);
     EXPECT_EQ(ehs::to_json(s).dump(2) + "\n", text) << f;

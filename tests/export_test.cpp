@@ -135,9 +135,8 @@ TEST_F(Fuzzylite, GridTunedSetMatches) { expect_same(sm_tuned(RuleBase::grid)); 
 TEST_F(Fuzzylite, GridTableProductMatches) { expect_same(table_grid(TNorm::product)); }
 TEST_F(Fuzzylite, GridTableMinMatches) { expect_same(table_grid(TNorm::min)); }
 
-TEST_F(Fuzzylite, CommittedTunedResultMatchesWhenPresent) {
-  const std::string file = std::string(EHS_SOURCE_DIR) + "/results/paper/sm_sat_equal.cobyla.json";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not there";
+TEST_F(Fuzzylite, CommittedTunedResultMatches) {
+  const std::string file = std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/sm_sat_equal.cobyla.json";
   expect_same(ehs::load_fuzzy_for_export(file));
 }
 

@@ -17,9 +17,13 @@ namespace fs = std::filesystem;
 
 const fs::path kSource = EHS_SOURCE_DIR;
 
-/// mpirun's path, or "" with `why` set (a failure instead when EHS_REQUIRE_MPI is set: .ci/run).
+/// mpirun's path, or "" with `why` set: a build without MPI skips (a failure when EHS_REQUIRE_MPI
+/// is set, as .ci/run sets it for its MPI build); a missing mpirun fails under CI in any build,
+/// since the install step puts it there (EHS_REQUIRE_CLIENT's rule).
 std::string mpi_launcher(std::string* why) {
   const bool required = std::getenv("EHS_REQUIRE_MPI") != nullptr;
+  if (in_ci() && find_in_path("mpirun").empty())
+    ADD_FAILURE() << "mpirun is not installed (scripts/install-deps.sh: Debian openmpi-bin), and CI is set";
   TempDir t("ehs_mpi");
   const Cli v = run_cli({"--version"}, t.path());
   if (v.out.find("(MPI: ") == std::string::npos) {

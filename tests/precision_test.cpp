@@ -26,7 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using ehs::Precision;
 using ehs_test::run_cli;
-using ehs_test::in_ci;
 using ehs_test::run_program;
 
 /// Reads "e de" lines (hex floats) and prints d as a hex double, converting exactly as the
@@ -56,7 +55,7 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 }
 
 struct Case {
-  const char* result;  ///< under results/
+  const char* result;  ///< under tests/data/results/ (copies of committed results)
   const char* edit;    ///< "" or "min" (t-norm changed), "table" (a grid table of its own)
   Precision precision;
 };
@@ -70,7 +69,7 @@ std::string case_name(const ::testing::TestParamInfo<Case>& i) {
 
 /// The committed result, optionally edited; returns the file to export.
 std::string prepare(const Case& k, const fs::path& work) {
-  std::string result = std::string(EHS_SOURCE_DIR) + "/results/" + k.result + ".json";
+  std::string result = std::string(EHS_SOURCE_DIR) + "/tests/data/results/" + k.result + ".json";
   const std::string edit = k.edit;
   if (edit.empty()) return result;
   nlohmann::json cfg = ehs_test::read_json(result).at("config");
@@ -120,10 +119,7 @@ class PrecisionExport : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PrecisionExport, CompilesStrictlyMatchesBitForBitAndHoldsItsBound) {
   const std::string cc = ehs_test::find_in_path("cc");
-  if (cc.empty()) {
-    if (in_ci()) FAIL() << "no C compiler (cc) in PATH, and CI is set";
-    GTEST_SKIP() << "no C compiler (cc) in PATH";
-  }
+  EHS_REQUIRE_CLIENT(!cc.empty(), "a C compiler (cc)");
   const Case k = GetParam();
   const std::string p = ehs::precision_name(k.precision);
   ehs_test::TempDir tmp("ehs_precision");
@@ -357,7 +353,7 @@ TEST(PrecisionArithmetic, CentresThatCollapseAreRefusedInOneLine) {
 }
 
 TEST(PrecisionConfig, DefaultIsDoubleAndUnwrittenReducedRoundTrips) {
-  const ehs::Config c = ehs::load_config(std::string(EHS_SOURCE_DIR) + "/results/paper/fl_equal.cobyla.json");
+  const ehs::Config c = ehs::load_config(std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/fl_equal.cobyla.json");
   ASSERT_TRUE(c.fuzzy);
   EXPECT_EQ(c.fuzzy->precision, Precision::f64);
   EXPECT_FALSE(ehs::to_json(*c.fuzzy).contains("precision"));  // tuned files and hashes unchanged
@@ -376,7 +372,7 @@ TEST(PrecisionConfig, DefaultIsDoubleAndUnwrittenReducedRoundTrips) {
 TEST(PrecisionConfig, SimulateShowsTheVariantAndDoubleStaysBitIdentical) {
   ehs_test::TempDir tmp("ehs_precision");
   const fs::path work = tmp.subdir("work");
-  const std::string result = std::string(EHS_SOURCE_DIR) + "/results/deploy/sm.cobyla.json";
+  const std::string result = std::string(EHS_SOURCE_DIR) + "/tests/data/results/deploy/sm.cobyla.json";
   const ehs::Config c = ehs::load_config(result);
   const double tuned = ehs_test::read_json(result).at("tuned").at("metrics").at("mse").get<double>();
   const ehs_test::Cli d = run_cli({"simulate", result, "--precision", "double"}, work);

@@ -583,7 +583,7 @@ TEST(ReportFront, NonDominatedTunedResultsAreJoined) {
   // Three tuned SM results: the committed COBYLA, DIRECT-L and (grid-rule) Ceres ones; the
   // front joins the points no other tuned result beats in both MSE and chattering.
   const fs::path dir = fs::temp_directory_path() / ("ehs_report_front_" + std::to_string(::getpid()));
-  const std::string res = std::string(EHS_SOURCE_DIR) + "/results/paper/";
+  const std::string res = std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/";
   const std::vector<std::string> files{res + "sm_sat_equal.cobyla.json", res + "sm_sat_equal.direct-l.json",
                                        res + "sm_sat_equal_grid.ceres-lm.json"};
   ehs::ReportOptions o;
@@ -652,7 +652,7 @@ TEST(ReportPhase, MfBoxIsInsideTheAxes) {
   const fs::path dir = fs::temp_directory_path() / ("ehs_report_phase_" + std::to_string(::getpid()));
   ehs::ReportOptions o;
   o.gnuplot = true;
-  ehs::write_report({std::string(EHS_SOURCE_DIR) + "/results/paper/fl_equal.cobyla.json"}, (dir / "r").string(), o);
+  ehs::write_report({std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/fl_equal.cobyla.json"}, (dir / "r").string(), o);
   const std::string gp = slurp(dir / "r" / "report.gp");
   int boxes = 0;
   for (std::size_t p = gp.find("set object 1 rect from "); p != std::string::npos; p = gp.find("set object 1 rect from ", p + 1)) {
@@ -718,7 +718,7 @@ TEST_F(Report, WideTablesScrollInsideThePage) {
 /// The default folder (no --svg, no --gnuplot): report.md, report.html and the PNGs only.
 TEST(ReportDefault, FolderHoldsPngsOnlyAndStaysUnderOneMegabytePerInput) {
   const fs::path dir = fs::temp_directory_path() / ("ehs_report_default_" + std::to_string(::getpid()));
-  const std::string res = std::string(EHS_SOURCE_DIR) + "/results/paper/";
+  const std::string res = std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/";
   const std::vector<std::string> files{res + "fl_equal.cobyla.json", res + "sm_sat_equal.cobyla.json",
                                        paper("sm_sign.json"), paper("sm_sat.json")};
   // A stale source of an earlier --gnuplot run is removed too.

@@ -111,7 +111,7 @@ TEST_F(Sweep, ZeroWidthRangeIsTheNominalRunBitForBit) {
 }
 
 TEST_F(Sweep, ZeroWidthSweepOfATunedResultReproducesItsTunedMse) {
-  const std::string file = std::string(EHS_SOURCE_DIR) + "/results/paper/sm_sat_equal.cobyla.json";
+  const std::string file = std::string(EHS_SOURCE_DIR) + "/tests/data/results/paper/sm_sat_equal.cobyla.json";
   std::ifstream in(file);
   const auto doc = nlohmann::json::parse(in);
   ehs::SweepOptions o;
@@ -178,7 +178,7 @@ TEST_F(Sweep, RangesDefaultToTheConfigsScenarioSamples) {
   // A tuned robust result: its config's validation ranges (8 keys), located under /config.
   ehs::SweepOptions o;
   o.samples = 4;
-  const std::string file = std::string(EHS_SOURCE_DIR) + "/results/robust/fl_robust.cobyla.json";
+  const std::string file = std::string(EHS_SOURCE_DIR) + "/tests/data/results/robust/fl_robust.cobyla.json";
   const ehs::SweepPlan p = ehs::plan_sweep(file, o);
   EXPECT_EQ(p.ranges.size(), 8u);
   EXPECT_EQ(p.ranges_source, file + ": /config/scenarios/validation/sample/ranges");

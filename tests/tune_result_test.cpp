@@ -29,10 +29,11 @@ ehs::TuneOptions quick(const std::string& method, int evals) {
 
 }  // namespace
 
-// Every committed tuned result reads back and writes out as the same document, byte for byte.
-TEST(TuneResult, RoundTripsEveryCommittedResult) {
+/// Reads every tuned result under `dir` back and writes it out as the same document, byte for
+/// byte; returns how many there were.
+static int round_trip_tuned_results(const std::string& dir) {
   int n = 0;
-  for (const auto& e : fs::recursive_directory_iterator(src("results"))) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (e.path().extension() != ".json") continue;
     const json j = ehs::read_json_file(e.path().string());
     if (!ehs::is_tuned_result(j)) continue;
@@ -42,11 +43,22 @@ TEST(TuneResult, RoundTripsEveryCommittedResult) {
     EXPECT_EQ(json(j.get<ehs::TuneResult>()), j) << e.path();  // the nlohmann hooks
     ++n;
   }
-  EXPECT_GE(n, 70);  // results/paper, robust, deploy, report
+  return n;
 }
 
+// The fixtures (copies of committed results that hold every member any committed result has:
+// paper methods and rule bases, Ceres stages, robust validation, deploy constraints, replicas and
+// continuation) round trip byte for byte.
+TEST(TuneResult, RoundTripsTheFixtureResults) {
+  EXPECT_EQ(round_trip_tuned_results(src("tests/data/results")), 10);
+}
+
+// So does whatever results/ holds now (it changes when scripts/paper-results.sh is rerun): a
+// committed result must stay readable.
+TEST(TuneResult, RoundTripsEveryCommittedResult) { EXPECT_GT(round_trip_tuned_results(src("results")), 0); }
+
 TEST(TuneResult, FromJsonNamesWhatIsWrong) {
-  json j = ehs::read_json_file(src("results/paper/fl_equal.cobyla.json"));
+  json j = ehs::read_json_file(src("tests/data/results/paper/fl_equal.cobyla.json"));
   j["seed"] = "five";
   try {
     ehs::tune_result_from_json(j, "r.json");
@@ -59,7 +71,7 @@ TEST(TuneResult, FromJsonNamesWhatIsWrong) {
 
 TEST(TuneResult, BriefReportHasTheFigures) {
   const ehs::TuneResult r =
-      ehs::tune_result_from_json(ehs::read_json_file(src("results/paper/fl_equal.cobyla.json")), "fl_equal.cobyla.json");
+      ehs::tune_result_from_json(ehs::read_json_file(src("tests/data/results/paper/fl_equal.cobyla.json")), "fl_equal.cobyla.json");
   const std::string s = r.brief_report();
   auto g = [](const char* f, double v) {
     char b[64];
@@ -80,12 +92,12 @@ TEST(TuneResult, BriefReportHasTheFigures) {
 }
 
 TEST(TuneResult, IsTunedResult) {
-  EXPECT_TRUE(ehs::is_tuned_result(ehs::read_json_file(src("results/paper/fl_equal.cobyla.json"))));
-  EXPECT_TRUE(ehs::is_tuned_result(ehs::read_json_file(src("results/deploy/sm.cobyla.json"))));
+  EXPECT_TRUE(ehs::is_tuned_result(ehs::read_json_file(src("tests/data/results/paper/fl_equal.cobyla.json"))));
+  EXPECT_TRUE(ehs::is_tuned_result(ehs::read_json_file(src("tests/data/results/deploy/sm.cobyla.json"))));
   EXPECT_FALSE(ehs::is_tuned_result(ehs::read_json_file(src("configs/default.json"))));
   EXPECT_FALSE(ehs::is_tuned_result(ehs::read_json_file(src("configs/paper/fl_equal.json"))));
-  EXPECT_FALSE(ehs::is_tuned_result(ehs::read_json_file(src("results/deploy/sm.front/pareto.json"))));
-  EXPECT_FALSE(ehs::is_tuned_result(ehs::read_json_file(src("results/deploy/study/summary.json"))));
+  EXPECT_FALSE(ehs::is_tuned_result(ehs::read_json_file(src("tests/data/results/deploy/sm.front/pareto.json"))));
+  EXPECT_FALSE(ehs::is_tuned_result(ehs::read_json_file(src("tests/data/results/deploy/study/summary.json"))));
   // A sweep document: tool and config hash, but no tuned point.
   EXPECT_FALSE(ehs::is_tuned_result(
       json{{"tool", {{"name", "ehstune"}, {"version", "0.1.0"}}}, {"kind", "sweep"}, {"config_hash", "00"}}));
@@ -107,7 +119,7 @@ TEST(TuneResult, StartSet) {
   EXPECT_EQ(how, "the result's stored start set");
 
   // A result as written before the start set was stored: the committed one without "start.fuzzy".
-  const std::string old = src("results/paper/fl_equal.cobyla.json");
+  const std::string old = src("tests/data/results/paper/fl_equal.cobyla.json");
   nlohmann::json od = ehs::read_json_file(old);
   od["start"].erase("fuzzy");
   const ehs::TuneResult o = ehs::tune_result_from_json(od, old);

@@ -1,4 +1,4 @@
-// ehstune command line: a thin layer over the ehs library (see README.md "CLI"). main builds the
+// ehstune command line: a thin layer over the ehs library (docs/cli.md). main builds the
 // CLI11 app from the subcommands (src/cli/<command>_command.hpp) and dispatches to the one given.
 #include <CLI/CLI.hpp>
 #include <glog/logging.h>
@@ -11,8 +11,10 @@
 
 #include "batch_command.hpp"
 #include "cli_common.hpp"
+#include "cli_markdown.hpp"
 #include "dakota_command.hpp"
 #include "ehs/config/config.hpp"
+#include "ehs/config/config_reference.hpp"
 #include "ehs/io/atomic_file.hpp"
 #include "ehs/io/input_file.hpp"
 #include "export_command.hpp"
@@ -82,6 +84,17 @@ int run(int argc, char** argv) {
   auto* dakota = add_dakota_command(app, dakota_args);
   IdentifyArgs identify_args;
   auto* identify = add_identify_command(app, identify_args);
+
+  // The generated reference pages (scripts/gen-docs.sh): docs/reference/cli.md from the app
+  // above, docs/reference/config.md from the config field lists.
+  if (argc == 2 && std::string(argv[1]) == "--help-markdown") {
+    std::cout << cli_markdown(app);
+    return 0;
+  }
+  if (argc == 2 && std::string(argv[1]) == "--config-reference-markdown") {
+    std::cout << ehs::config_reference_markdown();
+    return 0;
+  }
 
   int mpi_rank = 0;
 #ifdef EHS_WITH_MPI

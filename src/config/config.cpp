@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "ehs/core/format.hpp"
+#include "config_fields.hpp"
 #include "sections.hpp"
 
 namespace ehs {
@@ -20,10 +21,9 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   c.spec.model = NominalModel(c.spec.plant);
   {
     JsonReader t = r.object("trajectory");
-    const JsonReader::Range metres{-1e6, 1e6, false, false};
-    c.spec.trajectory.amplitude = t.number("amplitude", 0.5, metres);
-    c.spec.trajectory.omega = t.number("omega", 0.1, JsonReader::positive());
-    c.spec.trajectory.offset = t.number("offset", 0.0, metres);
+    c.spec.trajectory.amplitude = read_number(t, fields::trajectory::amplitude);
+    c.spec.trajectory.omega = read_number(t, fields::trajectory::omega);
+    c.spec.trajectory.offset = read_number(t, fields::trajectory::offset);
     const double w = c.spec.trajectory.omega;
     if (!std::isfinite(std::fabs(c.spec.trajectory.amplitude) * w * w * w))
       t.fail("omega", "is " + format_g(w, 12) + " rad/s, so the third derivative amplitude*omega^3 of x_d overflows "
@@ -33,8 +33,8 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
   {
     JsonReader s = r.object("simulation");
     auto& sp = c.spec.sim;
-    sp.dt = s.number("dt", 1e-3, JsonReader::positive());
-    sp.controller_rate_hz = s.number("controller_rate_hz", 500.0, JsonReader::positive());
+    sp.dt = read_number(s, fields::simulation::dt);
+    sp.controller_rate_hz = read_number(s, fields::simulation::controller_rate_hz);
     const double tc = 1.0 / sp.controller_rate_hz;
     if (!std::isfinite(tc))
       s.fail("controller_rate_hz", "is " + format_g(sp.controller_rate_hz, 12) +
@@ -51,7 +51,7 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
          << " s (expected dt = Tc/m for a whole m >= 1)";
       s.fail("dt", os.str());
     }
-    sp.horizon_s = s.number("horizon_s", 2.0 * M_PI / c.spec.trajectory.omega, JsonReader::positive());
+    sp.horizon_s = s.number("horizon_s", 2.0 * M_PI / c.spec.trajectory.omega, fields::simulation::kHorizon);
     // A horizon the file does not give is one period of x_d: its errors blame omega.
     const bool horizon_given = s.has("horizon_s");
     auto fail_horizon = [&](const std::string& tail) {
@@ -63,15 +63,14 @@ static Config parse_config_at(const nlohmann::json& j, const std::string& file, 
     if (sp.horizon_s / tc > 1e8) fail_horizon("over 1e8 controller periods (expected a shorter horizon");
     if (std::floor(sp.horizon_s / tc + 1e-9) * m > 1e9)
       fail_horizon("over 1e9 plant steps of dt = " + format_g(sp.dt, 12) + " s (expected a shorter horizon, a larger dt");
-    sp.t_start = s.number("t_start", 0.0, JsonReader::non_negative());
+    sp.t_start = read_number(s, fields::simulation::t_start);
     if (!(sp.t_start < sp.horizon_s)) {
       std::ostringstream os;
       os << "is " << sp.t_start << " s (expected below horizon_s = " << sp.horizon_s << " s)";
       s.fail("t_start", os.str());
     }
-    // Bounded so that the metric sums stay finite (e^2, u^2 over up to 1e8 samples).
-    sp.x_limit = s.number("x_limit", 10.0, {0.0, 1e6, true, false});
-    sp.u_limit = s.number("u_limit", 1e6, {0.0, 1e12, true, false});
+    sp.x_limit = read_number(s, fields::simulation::x_limit);
+    sp.u_limit = read_number(s, fields::simulation::u_limit);
     s.finish();
   }
   {

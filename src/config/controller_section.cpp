@@ -2,27 +2,27 @@
 
 #include "ehs/config/enum_names.hpp"
 #include "ehs/core/format.hpp"
+#include "controller_fields.hpp"
 #include "sections.hpp"
 
 namespace ehs {
 
 ControllerParams parse_controller(JsonReader r) {
   ControllerParams c;
-  const auto pos = JsonReader::positive();
   if (!r.has_value("type")) r.fail_missing("type", "\"fl\" or \"sm\"");
   c.type = read_enum(r, "type", ControllerType::fl, kControllerTypeNames);
-  c.lambda = r.number("lambda", 6.0, pos);
+  c.lambda = read_number(r, fields::controller::lambda);
   if (!std::isfinite(c.lambda * c.lambda * c.lambda))
     r.fail("lambda", "is " + format_g(c.lambda, 12) + ", so the gain lambda^3 overflows (expected a smaller lambda)");
   c.switching = read_enum(r, "switching", Switching::sat, kSwitchingNames);
-  c.K = r.number("K", 1000.0, JsonReader::non_negative());
-  c.phi = r.number("phi", 8.0, pos);
+  c.K = read_number(r, fields::controller::K);
+  c.phi = read_number(r, fields::controller::phi);
   if (r.has_value("gains")) {
     JsonReader g = r.object("gains");
     c.gains_explicit = true;
-    c.k0 = g.number_required("k0", pos);
-    c.k1 = g.number_required("k1", pos);
-    c.k2 = g.number_required("k2", pos);
+    c.k0 = g.number_required("k0", fields::controller::kGain);
+    c.k1 = g.number_required("k1", fields::controller::kGain);
+    c.k2 = g.number_required("k2", fields::controller::kGain);
     if (!(c.k2 * c.k1 > c.k0)) g.fail_here("p^3 + k2 p^2 + k1 p + k0 is not Hurwitz (expected k2*k1 > k0)");
     g.finish();
   } else {

@@ -7,6 +7,7 @@
 #include "ehs/config/fuzzy_spec.hpp"
 #include "ehs/config/presets.hpp"
 #include "ehs/core/format.hpp"
+#include "fuzzy_fields.hpp"
 
 namespace ehs {
 
@@ -21,12 +22,10 @@ TskCompensator<double> FuzzySpec::make() const {
 
 CompensatorVariant FuzzySpec::make_variant() const { return ehs::make_variant(make(), precision); }
 
-static constexpr std::size_t kMaxCenters = 1000;
-
 static void check_sorted(JsonReader& r, const std::string& key, const std::vector<double>& c) {
   if (c.size() < 2) r.fail(key, "has " + std::to_string(c.size()) + " centres (expected at least 2)");
-  if (c.size() > kMaxCenters)
-    r.fail(key, "has " + std::to_string(c.size()) + " centres (expected at most " + std::to_string(kMaxCenters) + ")");
+  if (c.size() > fields::fuzzy::kMaxCenters)
+    r.fail(key, "has " + std::to_string(c.size()) + " centres (expected at most " + std::to_string(fields::fuzzy::kMaxCenters) + ")");
   for (std::size_t i = 1; i < c.size(); ++i) {
     if (!(c[i] > c[i - 1])) {
       std::ostringstream os;

@@ -92,6 +92,19 @@ std::string json_type_name(const nlohmann::json& v) {
   }
 }
 
+namespace {
+thread_local KeyLog* g_key_log = nullptr;
+}  // namespace
+
+KeyLog::KeyLog() : previous_(g_key_log) { g_key_log = this; }
+KeyLog::~KeyLog() { g_key_log = previous_; }
+KeyLog* KeyLog::active() { return g_key_log; }
+
+void JsonReader::mark(const std::string& key) {
+  used_.insert(key);
+  if (g_key_log) g_key_log->add(child_path(key));
+}
+
 JsonReader::JsonReader(const nlohmann::json& j, std::string file, std::string path)
     : j_(j), file_(std::move(file)), path_(std::move(path)) {
   if (!j_.is_object()) fail_here("is " + json_type_name(j_) + " (expected an object)");
@@ -147,7 +160,7 @@ static bool in_range(double v, const JsonReader::Range& r) {
 }
 
 double JsonReader::number_required(const std::string& key, Range r) {
-  used_.insert(key);
+  mark(key);
   const auto* v = find(key);
   if (!v) fail_missing(key, describe(r));
   if (!v->is_number()) fail(key, "is " + json_type_name(*v) + " (expected " + describe(r) + ")");
@@ -159,14 +172,14 @@ double JsonReader::number_required(const std::string& key, Range r) {
 
 double JsonReader::number(const std::string& key, double def, Range r) {
   if (!has(key)) {
-    used_.insert(key);
+    mark(key);
     return def;
   }
   return number_required(key, r);
 }
 
 std::uint64_t JsonReader::unsigned_integer(const std::string& key, std::uint64_t def) {
-  used_.insert(key);
+  mark(key);
   const auto* v = find(key);
   if (!v) return def;
   if (v->is_number_unsigned()) return v->get<std::uint64_t>();
@@ -179,7 +192,7 @@ std::uint64_t JsonReader::unsigned_integer(const std::string& key, std::uint64_t
 }
 
 bool JsonReader::boolean(const std::string& key, bool def) {
-  used_.insert(key);
+  mark(key);
   const auto* v = find(key);
   if (!v) return def;
   if (!v->is_boolean()) fail(key, "is " + json_type_name(*v) + " (expected true or false)");
@@ -187,7 +200,7 @@ bool JsonReader::boolean(const std::string& key, bool def) {
 }
 
 std::string JsonReader::string(const std::string& key, const std::string& def) {
-  used_.insert(key);
+  mark(key);
   const auto* v = find(key);
   if (!v) return def;
   if (!v->is_string()) fail(key, "is " + json_type_name(*v) + " (expected a string)");
@@ -208,7 +221,7 @@ std::string JsonReader::choice(const std::string& key, const std::string& def, c
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key, const std::vector<double>& def) {
-  used_.insert(key);
+  mark(key);
   const auto* v = find(key);
   if (!v) return def;
   if (!v->is_array()) fail(key, "is " + json_type_name(*v) + " (expected an array of numbers)");
@@ -225,7 +238,7 @@ std::vector<double> JsonReader::numbers(const std::string& key, const std::vecto
 }
 
 JsonReader JsonReader::object(const std::string& key) {
-  used_.insert(key);
+  mark(key);
   const auto* v = find(key);
   static const nlohmann::json empty = nlohmann::json::object();
   if (!v || v->is_null()) return JsonReader(empty, file_, child_path(key));
@@ -234,7 +247,7 @@ JsonReader JsonReader::object(const std::string& key) {
 }
 
 const nlohmann::json& JsonReader::raw(const std::string& key) {
-  used_.insert(key);
+  mark(key);
   static const nlohmann::json null_value;
   const auto* v = find(key);
   return v ? *v : null_value;

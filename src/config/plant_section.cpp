@@ -4,6 +4,7 @@
 #include "ehs/config/enum_names.hpp"
 #include "ehs/core/format.hpp"
 #include "ehs/plant/plant.hpp"
+#include "plant_fields.hpp"
 #include "sections.hpp"
 
 namespace ehs {
@@ -12,13 +13,13 @@ static SupplyFluctuation parse_supply(JsonReader r) {
   SupplyFluctuation s;
   s.profile = read_enum(r, "profile", FluctuationProfile::sine, kFluctuationProfileNames);
   const std::string p = name_of(s.profile);
-  s.amplitude = r.number("amplitude", 0.12, {-1.0, 1.0, true, true});
+  s.amplitude = read_number(r, fields::supply::amplitude);
   if (s.profile != FluctuationProfile::constant && s.amplitude < 0)
     r.fail("amplitude", "is negative (expected a number in [0, 1) for the " + p + " profile)");
-  s.frequency_hz = r.number("frequency_hz", 0.05, JsonReader::non_negative());
-  s.phase = r.number("phase", 0.0);
-  s.hold_s = r.number("hold_s", 1.0, JsonReader::positive());
-  s.seed = r.unsigned_integer("seed", 0);
+  s.frequency_hz = read_number(r, fields::supply::frequency_hz);
+  s.phase = read_number(r, fields::supply::phase);
+  s.hold_s = read_number(r, fields::supply::hold_s);
+  s.seed = read_unsigned(r, fields::supply::seed);
   r.finish();
   return s;
 }

@@ -10,6 +10,7 @@
 #include "ehs/config/enum_names.hpp"
 #include "ehs/config/json_reader.hpp"
 #include "ehs/plant/plant.hpp"
+#include "scenario_fields.hpp"
 
 namespace ehs {
 
@@ -151,11 +152,9 @@ std::vector<Scenario> parse_group(const nlohmann::json& g, const nlohmann::json&
   if (sample) {
     const std::string sp = list_path == path ? path + "/sample" : path + "/sample";
     JsonReader r(*sample, file, sp);
-    // Each scenario is a fully validated config: 1000 load in about a second (and a robust
-    // objective over more than that many closed loops is no longer a tuning run).
-    const double count = r.number_required("count", {1.0, 1000.0});
+    const double count = r.number_required("count", fields::scenarios::kCount);
     if (count != std::floor(count)) r.fail("count", "is not a whole number (expected a count of scenarios)");
-    const std::uint64_t seed = r.unsigned_integer("seed", 0);
+    const std::uint64_t seed = read_unsigned(r, fields::scenarios::seed);
     const auto& ranges = r.raw("ranges");
     if (!ranges.is_object() || ranges.empty())
       r.fail("ranges", "is " + (ranges.is_object() ? std::string("an empty object") : json_type_name(ranges)) + " (expected an object {\"plant.kv\": [lo, hi] or \"±P%\", ...})");
@@ -254,7 +253,7 @@ ScenarioSet parse_scenarios(const nlohmann::json& section, const nlohmann::json&
   s.validation = parse_group(r.raw("validation"), base, file, path + "/validation", "validation");
   s.include_nominal = r.boolean("include_nominal", true);
   s.aggregate = read_enum(r, "aggregate", Aggregate::mean, kAggregateNames);
-  s.cvar_alpha = r.number("cvar_alpha", 0.25, {0.0, 1.0, true, false});
+  s.cvar_alpha = read_number(r, fields::scenarios::cvar_alpha);
   r.finish();
   return s;
 }

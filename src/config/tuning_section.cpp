@@ -1,5 +1,6 @@
 #include "ehs/config/enum_names.hpp"
 #include "sections.hpp"
+#include "tuning_fields.hpp"
 
 #include <limits>
 
@@ -112,16 +113,16 @@ TuningSpec parse_tuning(JsonReader r, const TuningContext& cx) {
   t.odd = r.choice("symmetry", d.odd ? "odd" : "free", {"odd", "free"}) == "odd";
   {
     JsonReader b = r.object("bounds");
-    t.max_center_e = b.number("max_center_e", 0.0, JsonReader::non_negative());
-    t.max_center_de = b.number("max_center_de", 0.0, JsonReader::non_negative());
-    t.max_output = b.number("max_output", 0.0, JsonReader::non_negative());
-    t.min_gap_fraction = b.number("min_gap_fraction", 0.002, {0.0, 0.5, true, true});
+    t.max_center_e = read_number(b, fields::tuning::bounds::max_center_e);
+    t.max_center_de = read_number(b, fields::tuning::bounds::max_center_de);
+    t.max_output = read_number(b, fields::tuning::bounds::max_output);
+    t.min_gap_fraction = read_number(b, fields::tuning::bounds::min_gap_fraction);
     b.finish();
   }
   t.order_constraints = r.boolean("order_constraints", false);
-  t.w_chattering = r.number("w_chattering", 0.0, JsonReader::non_negative());
-  t.w_effort = r.number("w_effort", 0.0, JsonReader::non_negative());
-  t.divergence_penalty = r.number("divergence_penalty", 1.0, JsonReader::positive());
+  t.w_chattering = read_number(r, fields::tuning::w_chattering);
+  t.w_effort = read_number(r, fields::tuning::w_effort);
+  t.divergence_penalty = read_number(r, fields::tuning::divergence_penalty);
   // Each limit given replaces the profile's, each one left out keeps it (so a batch's merge patch
   // of one limit keeps the others); false removes one, "constraints": false all of them.
   if (r.has_value("constraints") && r.raw("constraints").is_boolean() && !r.raw("constraints").get<bool>()) {
@@ -164,9 +165,8 @@ TuningSpec parse_tuning(JsonReader r, const TuningContext& cx) {
       if (!v.get<bool>()) t.ceres_first_horizon_s = 0;
     } else if (v.is_object()) {
       JsonReader k = r.object("ceres_continuation");
-      t.ceres_first_horizon_s = k.number("first_horizon_s", TuningSpec::kCeresFirstHorizonS, JsonReader::positive());
-      t.ceres_horizon_factor = k.number("factor", TuningSpec::kCeresHorizonFactor,
-                                        {1.0, std::numeric_limits<double>::infinity(), true, false});
+      t.ceres_first_horizon_s = read_number(k, fields::tuning::ceres::first_horizon_s);
+      t.ceres_horizon_factor = read_number(k, fields::tuning::ceres::factor);
       k.finish();
     } else {
       r.fail("ceres_continuation", "is " + json_type_name(v) +

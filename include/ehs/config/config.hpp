@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The JSON configuration: every key, its unit and its default are listed in README.md
-/// ("Config format"). Loading validates everything before any work starts; a problem is a
+/// The JSON configuration: every key, its unit and its default are listed in
+/// docs/reference/config.md (generated from the field lists of src/config/*_fields.hpp).
+/// Loading validates everything before any work starts; a problem is a
 /// ConfigError whose message is one line `FILE: /json/path: what is wrong (expected ...)`.
 
 #include <nlohmann/json.hpp>

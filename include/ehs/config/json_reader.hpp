@@ -73,15 +73,37 @@ class JsonReader {
   JsonReader object(const std::string& key);
   const nlohmann::json& raw(const std::string& key);
   /// Marks a key as known without reading it.
-  void accept(const std::string& key) { used_.insert(key); }
+  void accept(const std::string& key) { mark(key); }
   /// Rejects every key that was not read.
   void finish() const;
 
  private:
   const nlohmann::json* find(const std::string& key) const;
+  /// `key` is known here (read, defaulted or accepted); also recorded by an active KeyLog.
+  void mark(const std::string& key);
   const nlohmann::json& j_;
   std::string file_, path_;
   std::set<std::string> used_;
+};
+
+/// Records, while it lives, the JSON pointer of every key that any JsonReader on this thread
+/// reads, defaults or accepts: the configuration reference's field lists are checked against it
+/// (tests/config_reference_test.cpp). Parsing does not depend on it. Logs nest: the innermost
+/// one records.
+class KeyLog {
+ public:
+  KeyLog();
+  ~KeyLog();
+  KeyLog(const KeyLog&) = delete;
+  KeyLog& operator=(const KeyLog&) = delete;
+  const std::set<std::string>& keys() const { return keys_; }
+  /// The active log of this thread, or nullptr.
+  static KeyLog* active();
+  void add(const std::string& pointer) { keys_.insert(pointer); }
+
+ private:
+  std::set<std::string> keys_;
+  KeyLog* previous_;
 };
 
 /// The JSON pointer escape of one key (~ -> ~0, / -> ~1).

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The config's tuning section as data (see README "tuning"): what is free, the bounds, the
+/// The config's tuning section as data (docs/configuration.md): what is free, the bounds, the
 /// objective weights, the constraints and the replicas.
 
 namespace ehs {
@@ -26,7 +26,7 @@ struct ConstraintLimit {
   bool set() const { return basis != Basis::none; }
 };
 
-/// Tuning section (see README "tuning"). Parsed and validated with the rest of the config.
+/// Tuning section (docs/configuration.md). Parsed and validated with the rest of the config.
 struct TuningSpec {
   TuningProfile profile = TuningProfile::study;  ///< where the defaults came from (not written back)
   bool limits_from_profile = false;    ///< a constraint limit is the profile's (for messages only)

@@ -18,13 +18,14 @@ gtest_discover_tests(ehs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # ctest labels (docs/testing.md): every test gets one kind, `unit` (in-process, fast), `cli` (runs
 # the ehstune binary) or `client` (runs a client program: cc, octave, fuzzylite, mpirun, gnuplot,
-# nm), and `slow` besides when it takes more than about 5 s alone, in which case a unit test is
+# nm), and `slow` besides when it takes more than about 2 s alone, in which case a unit test is
 # `slow` only, so that `ctest -L unit` runs in seconds and `ctest -LE slow` is the quick suite.
 # Rules by test name (a parameterized instance's "Prefix/" is ignored), the first match wins;
 # anything unmatched is `unit`. ctest applies them to the discovered tests (labels.cmake).
 set(EHS_TEST_LABEL_RULES
   # slow, by name
-  "^(LanesEveryIsa[.](Generic|Sse2)|Lanes[.]PlantTermsAreBitIdenticalInEveryKernel|Tune[.](Ceres|OneAndTwoThreads|ChatteringWeight|ParallelMultiStart|CobylaBeatsTheHeuristicSetOnTheSmPreset)|Identify[.](ResultIsBitIdentical|StandardErrorsShrink|EstimatesAreWithinThree|RecoversTheTruth)|Front[.])" "slow"
+  "^(LanesEveryIsa[.]|Lanes[.]PlantTermsAreBitIdenticalInEveryKernel|Tune[.](Ceres|OneAndTwoThreads|ChatteringWeight|ParallelMultiStart|CobylaBeatsTheHeuristicSetOnTheSmPreset)|Identify[.](ResultIsBitIdentical|StandardErrorsShrink|EstimatesAreWithinThree|RecoversTheTruth)|Front[.]|ConstraintHolds[.]|Replicas[.](TuneIsBitIdentical|TunedResultReports)|Scenarios[.]TuningReports|FisExport[.]ItsSemantics|Constraints[.]EffortAndMaxErrorLimitsHold)" "slow"
+  "^Documents[.]" "cli:slow"
   "^OctaveFis[.]" "client:slow"
   "^(Hostile[.](EveryCommandRefusesSpecialInputsAtOnce|OutputsNeverReplaceSpecialFiles)|BatchCli[.](Interrupt|Resume|OutputsAreIdentical)|BatchShard[.]Shards|IdentifyCli[.]TraceInFittedConfig)" "cli:slow"
   # clients

@@ -88,7 +88,9 @@ TEST(ConfigReference, RowsAreWellFormedAndParentsComeFirst) {
     EXPECT_TRUE(seen.insert(f.path).second) << "listed twice: " << f.path;
     EXPECT_EQ(f.path.front(), '/') << f.path;
     const std::string parent = parent_of(f.path);
-    if (!parent.empty()) EXPECT_TRUE(seen.count(parent)) << f.path << " comes before its parent " << parent;
+    if (!parent.empty()) {
+      EXPECT_TRUE(seen.count(parent)) << f.path << " comes before its parent " << parent;
+    }
     EXPECT_FALSE(f.type.empty()) << f.path;
     EXPECT_FALSE(f.default_text.empty()) << f.path;
     EXPECT_FALSE(f.accepted.empty()) << f.path;
@@ -147,7 +149,9 @@ TEST(ConfigReference, EveryListedKeyIsReadAndEveryKeyReadIsListed) {
   };
   for (const auto& f : fields()) {
     const bool raw = ends_with(f.path, "/list") || ends_with(f.path, "/sample");
-    if (!raw) EXPECT_TRUE(listed_and_read.count(f.path)) << f.path << " is listed but no parser read it";
+    if (!raw) {
+      EXPECT_TRUE(listed_and_read.count(f.path)) << f.path << " is listed but no parser read it";
+    }
   }
 }
 

@@ -41,7 +41,7 @@ TEST(Docs, CliReferenceIsCurrent) {
 
 TEST(Docs, ConfigReferenceIsCurrent) {
   const std::string generated = ehs::config_reference_markdown();
-  EXPECT_NE(generated.find("| `plant.kv` | number | m/V | 3e-06 |"), std::string::npos) << generated;
+  EXPECT_NE(generated.find("| `plant.kv` | number | m/V | 3e-6 |"), std::string::npos) << generated;
   const std::string committed = ehs_test::slurp(kSource / "docs" / "reference" / "config.md");
   EXPECT_TRUE(committed == generated) << "docs/reference/config.md is stale: run scripts/gen-docs.sh\n"
                                       << first_difference(committed, generated);

@@ -17,8 +17,8 @@
 namespace ehs {
 
 std::string number_text(double v) {
-  // The shortest %g text that reads back as v, at any precision ("250", not "2.5e+02"), with the
-  // exponent written plainly ("6e-5", "7e8").
+  // The shortest %g text that reads back as v, at any precision ("250", not "2.5e+02"; "100"
+  // rather than "1e2"), with the exponent written plainly ("6e-5", "7e8").
   std::string best;
   for (int p = 1; p <= 17; ++p) {
     std::string t = format_g(v, p);
@@ -31,7 +31,8 @@ std::string number_text(double v) {
       ex = ex.substr(std::min(ex.find_first_not_of('0'), ex.size() - 1));
       t = mant + "e" + (neg ? "-" : "") + ex;
     }
-    if (best.empty() || t.size() < best.size()) best = t;
+    const bool plain = t.find('e') == std::string::npos;
+    if (best.empty() || t.size() < best.size() || (t.size() == best.size() && plain)) best = t;
   }
   return best;
 }
